@@ -1,0 +1,352 @@
+#include "common/Config.hpp"
+
+#include "common/Error.hpp"
+
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace fsi::common {
+
+namespace {
+
+std::vector<std::string> splitKey(const std::string& key) {
+  std::vector<std::string> parts;
+  std::string part;
+  std::istringstream in(key);
+  while (std::getline(in, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+std::string parentOf(const std::string& key) {
+  const auto pos = key.rfind('.');
+  return pos == std::string::npos ? std::string() : key.substr(0, pos);
+}
+
+std::string leafOf(const std::string& key) {
+  const auto pos = key.rfind('.');
+  return pos == std::string::npos ? key : key.substr(pos + 1);
+}
+
+std::string typeName(const toml::node& node) {
+  switch (node.type()) {
+  case toml::node_type::string: return "a string";
+  case toml::node_type::integer: return "an integer";
+  case toml::node_type::floating_point: return "a real number";
+  case toml::node_type::boolean: return "a boolean";
+  case toml::node_type::array: return "an array";
+  case toml::node_type::table: return "a table";
+  default: return "a date/time";
+  }
+}
+
+void collectLeaves(const toml::table& table, const std::string& prefix, std::vector<std::string>& out) {
+  for (const auto& [k, v] : table) {
+    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (const auto* sub = v.as_table()) collectLeaves(*sub, key, out);
+    else out.push_back(key);
+  }
+}
+
+} // namespace
+
+bool Range::contains(double v) const {
+  if (std::isnan(v)) return false;
+  if (minExclusive ? !(v > min) : !(v >= min)) return false;
+  if (maxExclusive ? !(v < max) : !(v <= max)) return false;
+  return true;
+}
+
+std::string Range::describe() const {
+  const bool hasMin = std::isfinite(min), hasMax = std::isfinite(max);
+  std::ostringstream out;
+  out.precision(10);
+  if (hasMin && hasMax)
+    out << "in " << (minExclusive ? "(" : "[") << min << ", " << max << (maxExclusive ? ")" : "]");
+  else if (hasMin)
+    out << (minExclusive ? "> " : ">= ") << min;
+  else if (hasMax)
+    out << (maxExclusive ? "< " : "<= ") << max;
+  else
+    out << "any finite number";
+  return out.str();
+}
+
+struct Config::Impl {
+  std::filesystem::path file;
+  toml::table root;
+  mutable std::set<std::string> known;      // every key asked for
+  mutable toml::table resolved;             // every value used, defaults included
+
+  const toml::node* find(const std::string& key) const {
+    const toml::node* node = &root;
+    for (const auto& part : splitKey(key)) {
+      const auto* table = node->as_table();
+      if (!table) return nullptr;
+      node = table->get(part);
+      if (!node) return nullptr;
+    }
+    return node;
+  }
+
+  template <class T> void record(const std::string& key, T&& value) const {
+    known.insert(key);
+    toml::table* table = &resolved;
+    const auto parts = splitKey(key);
+    for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+      auto* node = table->get(parts[i]);
+      if (!node) {
+        table->insert(parts[i], toml::table{});
+        node = table->get(parts[i]);
+      }
+      table = node->as_table();
+    }
+    table->insert_or_assign(parts.back(), std::forward<T>(value));
+  }
+};
+
+Config::Config() : impl_(std::make_unique<Impl>()) {}
+Config::Config(Config&&) noexcept = default;
+Config& Config::operator=(Config&&) noexcept = default;
+Config::~Config() = default;
+
+static void applyOverride(toml::table& root, const std::string& text, const std::filesystem::path& file) {
+  const auto eq = text.find('=');
+  FSI_CHECK(eq != std::string::npos && eq > 0,
+            "--set ", text, ": expected section.key=value (for example --set time.dt=1e-5)");
+  const std::string key = text.substr(0, eq);
+  const std::string valueText = text.substr(eq + 1);
+  const auto parts = splitKey(key);
+  FSI_CHECK(parts.size() >= 2 && std::none_of(parts.begin(), parts.end(), [](auto& p) { return p.empty(); }),
+            "--set ", text, ": the key must name a section and a key, such as time.dt");
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + valueText);
+  } catch (const toml::parse_error&) {
+    parsed = toml::table{};
+    parsed.insert("v", valueText); // bare word: a string
+  }
+  toml::table* table = &root;
+  for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+    auto* node = table->get(parts[i]);
+    if (!node) {
+      table->insert(parts[i], toml::table{});
+      node = table->get(parts[i]);
+    }
+    FSI_CHECK(node->is_table(), file.string(), ": --set ", text, ": ", parts[i], " is not a section");
+    table = node->as_table();
+  }
+  table->insert_or_assign(parts.back(), *parsed.get("v"));
+}
+
+Config Config::load(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
+  FSI_CHECK(std::filesystem::is_regular_file(file), file.string(),
+            ": no such case file (give a case folder holding case.toml, or the path of a .toml file)");
+  Config config;
+  config.impl_->file = std::filesystem::absolute(file).lexically_normal();
+  try {
+    config.impl_->root = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    const auto& where = e.source().begin;
+    throw Error(concat(file.string(), ":", where.line, ":", where.column, ": TOML syntax error: ", e.description()));
+  }
+  for (const auto& o : overrides) applyOverride(config.impl_->root, o, file);
+  return config;
+}
+
+Config Config::fromString(const std::string& text, const std::filesystem::path& file) {
+  Config config;
+  config.impl_->file = std::filesystem::absolute(file).lexically_normal();
+  try {
+    config.impl_->root = toml::parse(text, file.string());
+  } catch (const toml::parse_error& e) {
+    throw Error(concat(file.string(), ": TOML syntax error: ", e.description()));
+  }
+  return config;
+}
+
+std::string Config::where(const std::string& key) const {
+  const std::string parent = parentOf(key);
+  return concat(impl_->file.string(), ": ", parent.empty() ? "" : "[" + parent + "] ", leafOf(key));
+}
+
+double Config::real(const std::string& key, std::optional<double> def, Range range, const std::string& unit) const {
+  const toml::node* node = impl_->find(key);
+  const std::string u = unit.empty() ? "" : " " + unit;
+  double value;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: a real number ", range.describe(), u, " is required");
+    value = *def;
+  } else if (auto v = node->value_exact<double>()) {
+    value = *v;
+  } else if (auto i = node->value_exact<int64_t>()) {
+    value = static_cast<double>(*i);
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": a real number ", range.describe(), u,
+                       " is accepted"));
+  }
+  FSI_CHECK(std::isfinite(value) && range.contains(value), where(key), " = ", value,
+            " is out of range: accepted values are ", range.describe(), u);
+  impl_->record(key, value);
+  return value;
+}
+
+long Config::integer(const std::string& key, std::optional<long> def, Range range) const {
+  const toml::node* node = impl_->find(key);
+  long value;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: an integer ", range.describe(), " is required");
+    value = *def;
+  } else if (auto i = node->value_exact<int64_t>()) {
+    value = static_cast<long>(*i);
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": an integer ", range.describe(), " is accepted"));
+  }
+  FSI_CHECK(range.contains(static_cast<double>(value)), where(key), " = ", value,
+            " is out of range: accepted values are ", range.describe());
+  impl_->record(key, static_cast<int64_t>(value));
+  return value;
+}
+
+bool Config::boolean(const std::string& key, std::optional<bool> def) const {
+  const toml::node* node = impl_->find(key);
+  bool value;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: true or false is required");
+    value = *def;
+  } else if (auto b = node->value_exact<bool>()) {
+    value = *b;
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": true or false is accepted"));
+  }
+  impl_->record(key, value);
+  return value;
+}
+
+static std::string joinChoices(const std::vector<std::string>& choices) {
+  std::string s;
+  for (std::size_t i = 0; i < choices.size(); ++i) s += (i ? ", \"" : "\"") + choices[i] + "\"";
+  return s;
+}
+
+std::string Config::text(const std::string& key, std::optional<std::string> def,
+                         const std::vector<std::string>& choices) const {
+  const toml::node* node = impl_->find(key);
+  const std::string accepted = choices.empty() ? "a string" : "one of " + joinChoices(choices);
+  std::string value;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: ", accepted, " is required");
+    value = *def;
+  } else if (auto s = node->value_exact<std::string>()) {
+    value = *s;
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": ", accepted, " is accepted"));
+  }
+  FSI_CHECK(choices.empty() || std::find(choices.begin(), choices.end(), value) != choices.end(), where(key),
+            " = \"", value, "\" is not known: accepted values are ", joinChoices(choices));
+  impl_->record(key, value);
+  return value;
+}
+
+std::filesystem::path Config::existingFile(const std::string& key, std::optional<std::string> def) const {
+  const toml::node* node = impl_->find(key);
+  std::string value;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: the path of a file is required");
+    value = *def;
+  } else if (auto s = node->value_exact<std::string>()) {
+    value = *s;
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": the path of a file (a string) is accepted"));
+  }
+  std::filesystem::path path(value);
+  if (path.is_relative()) path = caseDir() / path;
+  path = path.lexically_normal();
+  FSI_CHECK(std::filesystem::is_regular_file(path), where(key), " = \"", value, "\": no such file (looked for ",
+            path.string(), ")");
+  impl_->record(key, path.string());
+  return path;
+}
+
+std::vector<double> Config::reals(const std::string& key, std::optional<std::vector<double>> def, Range range,
+                                  std::size_t size) const {
+  const toml::node* node = impl_->find(key);
+  const std::string shape = size ? concat("an array of ", size, " real numbers") : std::string("an array of real numbers");
+  std::vector<double> values;
+  if (!node) {
+    FSI_CHECK(def.has_value(), where(key), " is missing: ", shape, " ", range.describe(), " is required");
+    values = *def;
+  } else if (const auto* array = node->as_array()) {
+    for (const auto& item : *array) {
+      if (auto v = item.value_exact<double>()) values.push_back(*v);
+      else if (auto i = item.value_exact<int64_t>()) values.push_back(static_cast<double>(*i));
+      else throw Error(concat(where(key), " holds ", typeName(item), ": ", shape, " is accepted"));
+    }
+  } else {
+    throw Error(concat(where(key), " is ", typeName(*node), ": ", shape, " is accepted"));
+  }
+  FSI_CHECK(size == 0 || values.size() == size, where(key), " has ", values.size(), " values: ", shape,
+            " is accepted");
+  toml::array record;
+  for (double v : values) {
+    FSI_CHECK(std::isfinite(v) && range.contains(v), where(key), " holds ", v,
+              ", out of range: accepted values are ", range.describe());
+    record.push_back(v);
+  }
+  impl_->record(key, std::move(record));
+  return values;
+}
+
+bool Config::has(const std::string& key) const { return impl_->find(key) != nullptr; }
+
+std::vector<std::string> Config::subsections(const std::string& section) const {
+  std::vector<std::string> names;
+  const toml::node* node = impl_->find(section);
+  if (!node) return names;
+  FSI_CHECK(node->is_table(), where(section), " must be a section (table)");
+  for (const auto& [k, v] : *node->as_table())
+    if (v.is_table()) names.emplace_back(k.str());
+  return names;
+}
+
+void Config::rejectUnknown(const std::vector<std::string>& sections) const {
+  std::vector<std::string> leaves;
+  collectLeaves(impl_->root, "", leaves);
+  for (const auto& key : leaves) {
+    if (impl_->known.count(key)) continue;
+    const bool inScope = sections.empty() || std::any_of(sections.begin(), sections.end(), [&](const std::string& s) {
+                           return key == s || key.rfind(s + ".", 0) == 0;
+                         });
+    if (!inScope) continue;
+    const std::string parent = parentOf(key);
+    std::vector<std::string> accepted;
+    for (const auto& k : impl_->known)
+      if (parentOf(k) == parent) accepted.push_back(leafOf(k));
+    if (accepted.empty()) {
+      std::set<std::string> sectionsKnown;
+      for (const auto& k : impl_->known) sectionsKnown.insert(parentOf(k));
+      std::string list;
+      for (const auto& s : sectionsKnown)
+        if (!s.empty()) list += (list.empty() ? "[" : ", [") + s + "]";
+      throw Error(concat(where(key), ": unknown key in an unknown section; accepted sections are ", list));
+    }
+    std::string list;
+    for (const auto& a : accepted) list += (list.empty() ? "" : ", ") + a;
+    throw Error(concat(where(key), ": unknown key; accepted keys here are ", list));
+  }
+}
+
+const std::filesystem::path& Config::file() const { return impl_->file; }
+
+std::filesystem::path Config::caseDir() const { return impl_->file.parent_path(); }
+
+std::string Config::resolvedToml() const {
+  std::ostringstream out;
+  out << impl_->resolved;
+  return out.str();
+}
+
+} // namespace fsi::common

@@ -1,0 +1,34 @@
+#pragma once
+/// \file TimeTable.hpp
+/// A piecewise-linear function of time read from a two-column table (time, value).
+
+#include <filesystem>
+#include <vector>
+
+namespace fsi::common {
+
+/// Piecewise-linear table value(t); constant beyond its ends, or periodic when asked.
+class TimeTable {
+public:
+  /// Builds a table from strictly increasing times and matching values.
+  TimeTable(std::vector<double> times, std::vector<double> values, bool periodic = false);
+  /// Reads a CSV/whitespace file of "time, value" rows; '#' starts a comment, a non-numeric
+  /// first row is taken as a header. Throws fsi::Error naming the file and line on bad input.
+  static TimeTable read(const std::filesystem::path& file, bool periodic = false);
+
+  /// Interpolated value at time t [s].
+  double operator()(double t) const;
+  /// First and last tabulated times [s].
+  double startTime() const { return times_.front(); }
+  /// Last tabulated time [s].
+  double endTime() const { return times_.back(); }
+  /// Largest absolute tabulated value.
+  double maxAbs() const;
+
+private:
+  std::vector<double> times_;
+  std::vector<double> values_;
+  bool periodic_;
+};
+
+} // namespace fsi::common

@@ -1,0 +1,33 @@
+#pragma once
+/// \file ProcessOptions.hpp
+/// Command-line options shared by fsi-fluid, fsi-structure and fsi-coupler.
+
+#include "common/transport/PeerMonitor.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace fsi::common {
+
+/// Options of a coupled-run process.
+struct ProcessOptions {
+  std::filesystem::path caseFile;            ///< case.toml (or a folder holding it)
+  std::vector<std::string> overrides;        ///< --set section.key=value
+  std::string runId;                         ///< --run-id (required unless standalone)
+  std::filesystem::path outputDir;           ///< --out (default: [output] dir of the case)
+  transport::HeartbeatSettings heartbeat;    ///< --heartbeat-timeout SECONDS
+  bool standalone = false;                   ///< --standalone (fluid only)
+};
+
+/// Parses argv; prints usage and exits 0 on --help; throws fsi::Error on bad options.
+ProcessOptions parseProcessOptions(int argc, char** argv, const std::string& program, bool allowStandalone);
+
+/// Resolves a case argument: a folder means <folder>/case.toml.
+std::filesystem::path caseFileOf(const std::filesystem::path& arg);
+
+/// Runs `body` as the process's main: sets the log name, logs any exception with its reason
+/// and returns a non-zero exit code for it.
+int runMain(const std::string& program, int (*body)(int, char**), int argc, char** argv);
+
+} // namespace fsi::common

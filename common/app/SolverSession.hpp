@@ -1,0 +1,60 @@
+#pragma once
+/// \file SolverSession.hpp
+/// The command loop of a solver process (fluid or structure): waits for the coupler's
+/// commands of its run, solves, answers, and reports failures to the other processes.
+
+#include "common/Log.hpp"
+#include "common/transport/PeerMonitor.hpp"
+
+#include <functional>
+#include <string>
+
+namespace fsi::common {
+
+/// What a solver does for each command; `solve` handles Advance and Repeat (the command says which).
+template <class Output> struct SolverCallbacks {
+  std::function<Output(const transport::Command&)> solve;  ///< returns the answer (header filled in by the session)
+  std::function<void(const transport::Command&)> accept;   ///< window accepted
+  std::function<void()> stop;                              ///< run ended: finish outputs
+};
+
+/// Serves commands addressed to `self` until Stop. Any exception is published as a Failed
+/// status (so the others stop) and rethrown.
+template <class Output>
+void serveCommands(transport::Role self, const std::string& runId, const transport::HeartbeatSettings& hb,
+                   const char* outputTopic, const SolverCallbacks<Output>& callbacks) {
+  using namespace transport;
+  Participant participant(runId);
+  PeerMonitor monitor(participant, self, {Role::Coupler}, hb);
+  Reader<Command> commands(participant, topics::command);
+  Writer<Output> output(participant, outputTopic);
+  try {
+    monitor.report(State::Ready);
+    for (;;) {
+      const Command cmd = receive(commands, monitor, [&](const Command& c) {
+        return c.target == self && c.header.runId == runId;
+      });
+      if (cmd.action == Action::Stop) {
+        callbacks.stop();
+        monitor.report(State::Finished, cmd.header.window, cmd.header.iteration);
+        logInfo("stopped by the coupler at window ", cmd.header.window);
+        return;
+      }
+      if (cmd.action == Action::Accept) {
+        callbacks.accept(cmd);
+        continue;
+      }
+      Output out = callbacks.solve(cmd);
+      out.header = cmd.header;
+      output.write(out);
+      monitor.report(State::Running, cmd.header.window, cmd.header.iteration);
+    }
+  } catch (const std::exception& e) {
+    monitor.report(State::Failed, 0, 0, e.what());
+    // Give the failure report time to reach the others before the participant goes away.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    throw;
+  }
+}
+
+} // namespace fsi::common

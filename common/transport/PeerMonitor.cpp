@@ -1,0 +1,137 @@
+#include "common/transport/PeerMonitor.hpp"
+
+#include "common/Error.hpp"
+#include "common/Log.hpp"
+
+namespace fsi::transport {
+
+namespace {
+const char* stateName(State s) {
+  switch (s) {
+  case State::Starting: return "starting";
+  case State::Ready: return "ready";
+  case State::Running: return "running";
+  case State::Finished: return "finished";
+  case State::Failed: return "failed";
+  }
+  return "?";
+}
+} // namespace
+
+PeerMonitor::PeerMonitor(Participant& participant, transport::Role self,
+                         std::vector<transport::Role> peers, HeartbeatSettings settings)
+    : participant_(participant), self_(self), settings_(settings), writer_(participant, topics::status),
+      reader_(participant, topics::status), started_(std::chrono::steady_clock::now()) {
+  status_.sender = self;
+  status_.runId = participant.runId();
+  for (auto p : peers) peers_[p] = Peer{};
+  publish();
+  thread_ = std::thread([this] { run(); });
+}
+
+PeerMonitor::~PeerMonitor() {
+  stop_ = true;
+  if (thread_.joinable()) thread_.join();
+}
+
+void PeerMonitor::publish() {
+  Status copy;
+  {
+    std::lock_guard lock(mutex_);
+    copy = status_;
+  }
+  writer_.write(copy);
+}
+
+void PeerMonitor::report(State state, std::uint32_t window, std::uint32_t iteration, const std::string& error) {
+  {
+    std::lock_guard lock(mutex_);
+    const bool changed = status_.state != state;
+    status_.state = state;
+    status_.window = window;
+    status_.iteration = iteration;
+    status_.error = error;
+    if (!changed && state == State::Running) return; // progress only: the next heartbeat carries it
+  }
+  try {
+    publish();
+  } catch (const std::exception& e) {
+    common::logWarning("cannot publish status: ", e.what());
+  }
+}
+
+void PeerMonitor::run() {
+  auto next = std::chrono::steady_clock::now();
+  while (!stop_) {
+    const auto now = std::chrono::steady_clock::now();
+    if (now >= next) {
+      try {
+        publish();
+      } catch (const std::exception& e) {
+        common::logWarning("cannot publish heartbeat: ", e.what());
+      }
+      next = now + settings_.period;
+    }
+    Status s;
+    const auto wait = std::min<std::chrono::microseconds>(
+        std::chrono::duration_cast<std::chrono::microseconds>(next - std::chrono::steady_clock::now()),
+        std::chrono::milliseconds(50));
+    if (reader_.take(s, std::max(wait, std::chrono::microseconds(1000)))) {
+      if (s.runId != participant_.runId() || s.sender == self_) continue;
+      std::lock_guard lock(mutex_);
+      auto it = peers_.find(s.sender);
+      if (it == peers_.end()) continue;
+      auto& peer = it->second;
+      if (!peer.seen) common::logInfo("heard from ", processName(s.sender), " (", stateName(s.state), ")");
+      peer.seen = true;
+      peer.state = s.state;
+      peer.error = s.error;
+      peer.lastSeen = std::chrono::steady_clock::now();
+    }
+  }
+}
+
+void PeerMonitor::check(bool finishedIsError) const {
+  std::lock_guard lock(mutex_);
+  const auto now = std::chrono::steady_clock::now();
+  for (const auto& [who, peer] : peers_) {
+    const char* name = processName(who);
+    if (!peer.seen) {
+      FSI_CHECK(now - started_ < settings_.startup, name, " did not start: no heartbeat within ",
+                std::chrono::duration<double>(settings_.startup).count(), " s");
+      continue;
+    }
+    FSI_CHECK(peer.state != State::Failed, name, " failed: ", peer.error.empty() ? "(no reason given)" : peer.error);
+    if (peer.state == State::Finished) {
+      FSI_CHECK(!finishedIsError, name, " stopped before the run ended");
+      continue;
+    }
+    const double silent = std::chrono::duration<double>(now - peer.lastSeen).count();
+    FSI_CHECK(now - peer.lastSeen < settings_.timeout, "lost contact with ", name, ": no heartbeat for ", silent,
+              " s (timeout ", std::chrono::duration<double>(settings_.timeout).count(), " s)");
+  }
+}
+
+State PeerMonitor::peerState(transport::Role peer) const {
+  std::lock_guard lock(mutex_);
+  auto it = peers_.find(peer);
+  return it == peers_.end() ? State::Starting : it->second.state;
+}
+
+void PeerMonitor::waitForPeers(State state) const {
+  for (;;) {
+    {
+      std::lock_guard lock(mutex_);
+      bool all = true;
+      for (const auto& [who, peer] : peers_) {
+        FSI_CHECK(peer.state != State::Failed, processName(who), " failed: ", peer.error);
+        if (!peer.seen || static_cast<int>(peer.state) < static_cast<int>(state)) all = false;
+      }
+      if (all) return;
+    }
+    check(state != State::Finished);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+} // namespace fsi::transport

@@ -1,0 +1,40 @@
+/// \file main.cpp
+/// fsi-coupler: drives the time windows of a coupled run over DDS.
+
+#include "common/Log.hpp"
+#include "common/app/ProcessOptions.hpp"
+#include "common/app/RunOutput.hpp"
+#include "coupler/CouplingRun.hpp"
+#include "coupler/CouplingSettings.hpp"
+#include "coupler/DdsSolverLink.hpp"
+
+using namespace fsi;
+
+namespace {
+
+int couplerMain(int argc, char** argv) {
+  const auto options = common::parseProcessOptions(argc, argv, "fsi-coupler", false);
+  const auto config = common::Config::load(options.caseFile, options.overrides);
+  const auto run = common::readRunSettings(config, options.outputDir);
+  coupler::readCouplingSettings(config);
+  auto sections = common::runSections;
+  sections.push_back("coupling");
+  config.rejectUnknown(sections);
+  std::filesystem::create_directories(run.outputDir);
+
+  coupler::DdsSolverLink link(options.runId, options.heartbeat);
+  try {
+    auto scheme = coupler::makeCouplingScheme(config, link);
+    const auto summary = coupler::runCoupling(run, *scheme, link);
+    common::logInfo("run finished: ", summary.windows, " windows, ", summary.iterations, " fluid solves, ",
+                    summary.wallTime, " s wall");
+  } catch (const std::exception& e) {
+    link.reportFailure(e.what());
+    throw;
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) { return common::runMain("fsi-coupler", couplerMain, argc, argv); }

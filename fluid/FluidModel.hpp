@@ -1,0 +1,45 @@
+#pragma once
+/// \file FluidModel.hpp
+/// Interface of a fluid model as seen by fsi-fluid: given body kinematics at the end of a
+/// window, solve the window and return the loads on every body.
+
+#include "common/transport/Messages.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <vector>
+
+namespace fsi::common {
+class Config;
+}
+
+namespace fsi::fluid {
+
+/// Loads and global figures at the end of a window.
+struct FluidResult {
+  std::vector<transport::BodyLoads> loads; ///< one entry per body, in the order of the kinematics given
+  double flowRate = 0.0;                   ///< volume flow rate through the valve [m^3/s]
+  double pressureDrop = 0.0;               ///< transvalvular pressure difference [Pa]
+};
+
+/// A fluid model that can repeat a window from a saved state.
+class FluidModel {
+public:
+  virtual ~FluidModel() = default;
+  /// Remembers the current state (start of a window).
+  virtual void saveState() = 0;
+  /// Returns to the state remembered by saveState().
+  virtual void restoreState() = 0;
+  /// Solves [t, t + dt] with the bodies moving to `bodies` at t + dt; returns the loads at t + dt.
+  virtual FluidResult advance(double t, double dt, const std::vector<transport::BodyKinematics>& bodies) = 0;
+  /// Accepts the window ending at `t` (e.g. writes field output).
+  virtual void accept(double t) {}
+  /// Ends the run (flushes outputs).
+  virtual void finish() {}
+};
+
+/// Builds the model named by `[fluid] model`; reads and checks every `[fluid]` key.
+/// `outputDir` is where the model may write its own files (empty: none).
+std::unique_ptr<FluidModel> makeFluidModel(const common::Config& config, const std::filesystem::path& outputDir);
+
+} // namespace fsi::fluid

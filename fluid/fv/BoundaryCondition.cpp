@@ -1,0 +1,35 @@
+#include "fluid/fv/BoundaryCondition.hpp"
+
+#include <algorithm>
+
+namespace fsi::fluid::fv {
+
+Vec3 PatchCondition::velocity(const Vec3& x, const Vec3& n, double t) const {
+  if (type == PatchType::Wall) return wallVelocity;
+  if (type != PatchType::VelocityInlet) return Vec3::Zero();
+  const Vec3 dir = direction ? direction->normalized() : Vec3(-n);
+  double shape = 1.0;
+  if (profile == InletProfile::Parabolic) {
+    const Vec3 r = x - centre;
+    const double r2 = (r - r.dot(n) * n).squaredNorm();
+    shape = std::max(0.0, 1.0 - r2 / (radius * radius));
+  } else if (profile == InletProfile::ParabolicChannel) {
+    const double s = (x - centre).dot(across.normalized());
+    shape = std::max(0.0, 1.0 - s * s / (radius * radius));
+  }
+  return speedAt(t) * shape * dir;
+}
+
+std::string patchTypeName(PatchType type) {
+  switch (type) {
+  case PatchType::Wall: return "wall";
+  case PatchType::VelocityInlet: return "velocity_inlet";
+  case PatchType::PressureInlet: return "pressure_inlet";
+  case PatchType::PressureOutlet: return "pressure_outlet";
+  case PatchType::Symmetry: return "symmetry";
+  case PatchType::Empty: return "empty";
+  }
+  return "?";
+}
+
+} // namespace fsi::fluid::fv

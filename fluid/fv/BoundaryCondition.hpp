@@ -1,0 +1,54 @@
+#pragma once
+/// \file BoundaryCondition.hpp
+/// Boundary condition of one patch: what it imposes on velocity, pressure and face flux.
+
+#include "fluid/fv/Mesh.hpp"
+
+#include "common/TimeTable.hpp"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace fsi::fluid::fv {
+
+/// Kind of boundary patch.
+enum class PatchType { Wall, VelocityInlet, PressureInlet, PressureOutlet, Symmetry, Empty };
+
+/// Shape of the inlet velocity profile.
+enum class InletProfile {
+  Uniform,         ///< same speed on every face
+  Parabolic,       ///< speed * (1 - r^2/R^2), r = distance from the axis through `centre` along the patch normal
+  ParabolicChannel ///< speed * (1 - s^2/R^2), s = distance from `centre` along `across` (plane channel)
+};
+
+/// Condition of one patch, as configured.
+struct PatchCondition {
+  PatchType type = PatchType::Wall;                 ///< kind
+  Vec3 wallVelocity = Vec3::Zero();                 ///< wall velocity (tangential lid motion) [m/s]
+  InletProfile profile = InletProfile::Uniform;     ///< velocity-inlet profile
+  double speed = 0.0;                               ///< inlet speed: uniform value or profile maximum [m/s]
+  std::shared_ptr<const common::TimeTable> speedTable; ///< inlet speed vs time [s -> m/s] (replaces speed)
+  std::optional<Vec3> direction;                    ///< inlet flow direction (default: inward normal)
+  Vec3 centre = Vec3::Zero();                       ///< profile centre [m]
+  double radius = 0.0;                              ///< profile radius or channel half-height [m]
+  Vec3 across = Vec3::UnitY();                      ///< across-channel direction (ParabolicChannel)
+  double pressure = 0.0;                            ///< static pressure of a pressure patch [Pa]
+  std::shared_ptr<const common::TimeTable> pressureTable; ///< pressure vs time [s -> Pa] (replaces pressure)
+
+  /// True when velocity is imposed (wall, velocity inlet).
+  bool fixesVelocity() const { return type == PatchType::Wall || type == PatchType::VelocityInlet; }
+  /// True when pressure is imposed (pressure inlet/outlet).
+  bool fixesPressure() const { return type == PatchType::PressureInlet || type == PatchType::PressureOutlet; }
+  /// Inlet speed at time t [m/s].
+  double speedAt(double t) const { return speedTable ? (*speedTable)(t) : speed; }
+  /// Patch pressure at time t [Pa].
+  double pressureAt(double t) const { return pressureTable ? (*pressureTable)(t) : pressure; }
+  /// Imposed velocity on a face with centre `x` and outward unit normal `n` at time t [m/s].
+  Vec3 velocity(const Vec3& x, const Vec3& n, double t) const;
+};
+
+/// Name of a patch type as written in case files ("wall", "velocity_inlet", ...).
+std::string patchTypeName(PatchType type);
+
+} // namespace fsi::fluid::fv

@@ -1,0 +1,135 @@
+#include "fluid/fv/FvSettings.hpp"
+
+#include "common/Config.hpp"
+#include "common/Error.hpp"
+
+#include <cmath>
+
+namespace fsi::fluid::fv {
+
+namespace {
+using common::Config;
+using common::Range;
+
+Vec3 vec3(const Config& c, const std::string& key, std::optional<Vec3> def) {
+  std::optional<std::vector<double>> d;
+  if (def) d = std::vector<double>{def->x(), def->y(), def->z()};
+  const auto v = c.reals(key, d, {}, 3);
+  return Vec3(v[0], v[1], v[2]);
+}
+
+Vec3 direction(const Config& c, const std::string& key, std::optional<Vec3> def) {
+  const Vec3 v = vec3(c, key, def);
+  FSI_CHECK(v.norm() > 0.0, c.where(key), " must be a non-zero vector");
+  return v.normalized();
+}
+
+PatchCondition readPatch(const Config& c, const std::string& base) {
+  PatchCondition bc;
+  const std::string type = c.text(base + ".type", std::nullopt,
+                                  {"wall", "velocity_inlet", "pressure_inlet", "pressure_outlet", "symmetry", "empty"});
+  if (type == "wall") {
+    bc.type = PatchType::Wall;
+    bc.wallVelocity = vec3(c, base + ".velocity", Vec3::Zero());
+  } else if (type == "velocity_inlet") {
+    bc.type = PatchType::VelocityInlet;
+    const std::string profile = c.text(base + ".profile", "uniform", {"uniform", "parabolic", "parabolic_channel"});
+    if (c.has(base + ".speed_table")) {
+      bc.speedTable = std::make_shared<common::TimeTable>(common::TimeTable::read(
+          c.existingFile(base + ".speed_table"), c.boolean(base + ".table_periodic", false)));
+    } else {
+      bc.speed = c.real(base + ".speed", std::nullopt, {}, "m/s");
+    }
+    if (c.has(base + ".direction")) bc.direction = direction(c, base + ".direction", std::nullopt);
+    if (profile != "uniform") {
+      bc.profile = profile == "parabolic" ? InletProfile::Parabolic : InletProfile::ParabolicChannel;
+      bc.centre = vec3(c, base + ".centre", std::nullopt);
+      bc.radius = c.real(base + ".radius", std::nullopt, Range::positive(), "m");
+      if (bc.profile == InletProfile::ParabolicChannel) bc.across = direction(c, base + ".across", std::nullopt);
+    }
+  } else if (type == "pressure_inlet" || type == "pressure_outlet") {
+    bc.type = type == "pressure_inlet" ? PatchType::PressureInlet : PatchType::PressureOutlet;
+    if (c.has(base + ".pressure_table")) {
+      bc.pressureTable = std::make_shared<common::TimeTable>(common::TimeTable::read(
+          c.existingFile(base + ".pressure_table"), c.boolean(base + ".table_periodic", false)));
+    } else {
+      bc.pressure = c.real(base + ".pressure", 0.0, {}, "Pa");
+    }
+  } else if (type == "symmetry") {
+    bc.type = PatchType::Symmetry;
+  } else {
+    bc.type = PatchType::Empty;
+  }
+  return bc;
+}
+} // namespace
+
+void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
+  o.mesh = c.existingFile("fluid.mesh");
+  s.density = c.real("fluid.density", 1060.0, Range::positive(), "kg/m^3");
+  s.viscosity = c.real("fluid.viscosity", 3.5e-3, Range::positive(), "Pa s");
+  const std::string conv =
+      c.text("fluid.convection", "limited_linear_upwind", {"upwind", "linear_upwind", "limited_linear_upwind"});
+  s.convection = conv == "upwind"          ? ConvectionScheme::Upwind
+                 : conv == "linear_upwind" ? ConvectionScheme::LinearUpwind
+                                           : ConvectionScheme::LimitedLinearUpwind;
+  s.gradient = c.text("fluid.gradient", "least_squares", {"least_squares", "gauss"}) == "gauss"
+                   ? GradientScheme::Gauss
+                   : GradientScheme::LeastSquares;
+  s.bdf2 = c.text("fluid.time_scheme", "bdf2", {"bdf2", "euler"}) == "bdf2";
+  s.outerCorrectors = static_cast<int>(c.integer("fluid.outer_correctors", 1, Range::closed(1, 100)));
+  s.nonOrthCorrectors = static_cast<int>(c.integer("fluid.non_orthogonal_correctors", 1, Range::closed(0, 10)));
+  s.momentumTolerance = c.real("fluid.momentum_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
+  s.momentumMaxIterations = static_cast<int>(c.integer("fluid.momentum_max_iterations", 200, Range::closed(1, 1e6)));
+  s.pressureSolver = c.text("fluid.pressure_solver", "auto", {"auto", "cholmod", "pcg"});
+  s.cholmodMaxCells = static_cast<int>(c.integer("fluid.cholmod_max_cells", 150000, Range::closed(0, 1e9)));
+  s.pressureTolerance = c.real("fluid.pressure_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
+  s.pressureMaxIterations = static_cast<int>(c.integer("fluid.pressure_max_iterations", 1000, Range::closed(1, 1e6)));
+  s.initialVelocity = vec3(c, "fluid.initial_velocity", Vec3::Zero());
+  s.initialPressure = c.real("fluid.initial_pressure", 0.0, {}, "Pa");
+
+  s.patches.clear();
+  for (const auto& name : c.subsections("fluid.patches")) s.patches[name] = readPatch(c, "fluid.patches." + name);
+  FSI_CHECK(!s.patches.empty(), c.where("fluid.patches"), ": no [fluid.patches.<name>] sections (one per mesh patch)");
+
+  o.bodies.clear();
+  for (const auto& name : c.subsections("fluid.bodies")) {
+    const std::string base = "fluid.bodies." + name;
+    BodySpec b;
+    b.name = name;
+    b.patch = c.text(base + ".patch", std::nullopt);
+    b.axisPoint = vec3(c, base + ".axis_point", std::nullopt);
+    b.axisDirection = direction(c, base + ".axis_direction", std::nullopt);
+    o.bodies.push_back(b);
+  }
+  o.probes.clear();
+  for (const auto& name : c.subsections("fluid.probes"))
+    o.probes.push_back({name, vec3(c, "fluid.probes." + name + ".point", std::nullopt)});
+  o.flowRatePatch = c.text("fluid.flow_rate_patch", "");
+  o.upstreamPatch = c.text("fluid.upstream_patch", "");
+  o.downstreamPatch = c.text("fluid.downstream_patch", "");
+  o.momentPoint = vec3(c, "fluid.output.moment_point", Vec3::Zero());
+  o.vtkInterval = static_cast<int>(c.integer("fluid.output.vtk_interval", 0, Range::closed(0, 1e9)));
+  o.forcesInterval = static_cast<int>(c.integer("fluid.output.forces_interval", 1, Range::closed(1, 1e9)));
+}
+
+void checkAgainstMesh(const FvSettings& s, const FvOutputSettings& o, const Mesh& mesh) {
+  std::string missing;
+  for (const auto& p : mesh.patches())
+    if (!s.patches.count(p.name)) missing += (missing.empty() ? "" : ", ") + p.name;
+  FSI_CHECK(missing.empty(), "mesh patches without a boundary condition ([fluid.patches.<name>]): ", missing);
+  for (const auto& [name, bc] : s.patches)
+    FSI_CHECK(mesh.findPatch(name) >= 0, "[fluid.patches.", name, "]: the mesh has no patch '", name, "'");
+  for (const auto& b : o.bodies) {
+    const int pi = mesh.findPatch(b.patch);
+    FSI_CHECK(pi >= 0, "[fluid.bodies.", b.name, "] patch = \"", b.patch, "\": the mesh has no such patch");
+    FSI_CHECK(s.patches.at(b.patch).type == PatchType::Wall, "[fluid.bodies.", b.name, "] patch '", b.patch,
+              "' is not a wall");
+  }
+  for (const std::string* key : {&o.flowRatePatch, &o.upstreamPatch, &o.downstreamPatch})
+    FSI_CHECK(key->empty() || mesh.findPatch(*key) >= 0, "[fluid] patch '", *key, "' named for monitoring does not exist");
+  FSI_CHECK(o.upstreamPatch.empty() == o.downstreamPatch.empty(),
+            "[fluid] upstream_patch and downstream_patch must be given together");
+}
+
+} // namespace fsi::fluid::fv

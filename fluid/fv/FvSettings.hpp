@@ -1,0 +1,84 @@
+#pragma once
+/// \file FvSettings.hpp
+/// Every setting of the finite-volume fluid model, and its reading from the `[fluid]` section.
+
+#include "fluid/fv/BoundaryCondition.hpp"
+
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace fsi::common {
+class Config;
+}
+
+namespace fsi::fluid::fv {
+
+/// Convection discretisation.
+enum class ConvectionScheme {
+  Upwind,             ///< first-order upwind
+  LinearUpwind,       ///< second-order upwind-biased extrapolation (OpenFOAM linearUpwind)
+  LimitedLinearUpwind ///< linear upwind with the face value bounded by its two cell values
+};
+
+/// Cell-gradient reconstruction.
+enum class GradientScheme { LeastSquares, Gauss };
+
+/// A rigid body whose load is reported: a wall patch and its hinge axis.
+struct BodySpec {
+  std::string name;                  ///< body name (matches the structure's body)
+  std::string patch;                 ///< wall patch of the body
+  Vec3 axisPoint = Vec3::Zero();     ///< a point of the hinge axis [m]
+  Vec3 axisDirection = Vec3::UnitZ();///< hinge axis direction (unit)
+};
+
+/// A named sampling point.
+struct ProbeSpec {
+  std::string name; ///< probe name (column prefix)
+  Vec3 point;       ///< location [m]
+};
+
+/// Numerical and physical settings of the solver.
+struct FvSettings {
+  double density = 1060.0;                 ///< fluid density [kg/m^3]
+  double viscosity = 3.5e-3;               ///< dynamic viscosity [Pa s]
+  std::map<std::string, PatchCondition> patches; ///< condition of every mesh patch, by name
+  ConvectionScheme convection = ConvectionScheme::LimitedLinearUpwind; ///< convection scheme
+  GradientScheme gradient = GradientScheme::LeastSquares; ///< gradient scheme
+  bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)
+  int outerCorrectors = 1;                 ///< momentum/pressure outer iterations per step
+  int nonOrthCorrectors = 1;               ///< extra pressure solves for the non-orthogonal correction
+  double momentumTolerance = 1e-8;         ///< BiCGSTAB relative tolerance
+  int momentumMaxIterations = 200;         ///< BiCGSTAB iteration limit
+  std::string pressureSolver = "auto";     ///< "cholmod", "pcg" or "auto" (cholmod below cholmodMaxCells)
+  int cholmodMaxCells = 150000;            ///< auto: largest mesh factorised directly
+  double pressureTolerance = 1e-8;         ///< PCG relative tolerance
+  int pressureMaxIterations = 1000;        ///< PCG iteration limit
+  Vec3 initialVelocity = Vec3::Zero();     ///< initial velocity [m/s]
+  double initialPressure = 0.0;            ///< initial pressure [Pa]
+};
+
+/// Output and monitoring settings of the model.
+struct FvOutputSettings {
+  std::filesystem::path mesh;              ///< mesh file (.msh 2.2 or 4.1)
+  std::vector<BodySpec> bodies;            ///< bodies with hinge-axis moments
+  std::vector<ProbeSpec> probes;           ///< sampling points
+  std::vector<std::string> forcePatches;   ///< patches in forces.csv (default: every wall)
+  Vec3 momentPoint = Vec3::Zero();         ///< reference point of the moment vectors in forces.csv [m]
+  std::string flowRatePatch;               ///< patch whose inflow is FluidResult::flowRate ("" = none)
+  std::string upstreamPatch;               ///< pressure drop = mean p(upstream) - mean p(downstream)
+  std::string downstreamPatch;             ///< see upstreamPatch
+  int vtkInterval = 0;                     ///< steps between VTK files (0: only the last)
+  int forcesInterval = 1;                  ///< steps between rows of forces.csv/probes.csv
+};
+
+/// Reads and checks every `[fluid]` key of model "fv" (file paths resolved against the case).
+/// Throws fsi::Error naming the key on any invalid or missing value.
+void readFvSettings(const common::Config& config, FvSettings& settings, FvOutputSettings& output);
+
+/// Checks the settings against a mesh: every mesh patch has a condition, every condition and
+/// body names an existing patch, empty patches are planar slabs. Throws fsi::Error otherwise.
+void checkAgainstMesh(const FvSettings& settings, const FvOutputSettings& output, const Mesh& mesh);
+
+} // namespace fsi::fluid::fv

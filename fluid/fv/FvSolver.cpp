@@ -1,0 +1,414 @@
+#include "fluid/fv/FvSolver.hpp"
+
+#include "common/Error.hpp"
+#include "common/Log.hpp"
+#include "fluid/fv/Fvc.hpp"
+#include "fluid/fv/Fvm.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace fsi::fluid::fv {
+
+FvSolver::FvSolver(std::unique_ptr<Mesh> mesh, FvSettings settings)
+    : mesh_(std::move(mesh)), settings_(std::move(settings)), gradient_(*mesh_, settings_.gradient),
+      pattern_(*mesh_) {
+  const Mesh& m = *mesh_;
+  FSI_CHECK(settings_.density > 0 && settings_.viscosity > 0, "fluid density and viscosity must be positive");
+  nu_ = settings_.viscosity / settings_.density;
+  for (const auto& patch : m.patches()) {
+    auto it = settings_.patches.find(patch.name);
+    FSI_CHECK(it != settings_.patches.end(), "mesh patch '", patch.name, "' has no boundary condition");
+    patchBc_.push_back(&it->second);
+    if (it->second.fixesPressure() && patch.size > 0) hasFixedPressure_ = true;
+    if (it->second.type == PatchType::Empty) {
+      for (int f = patch.start; f < patch.end(); ++f) {
+        const Vec3 n = m.faceAreas()[f] / m.faceAreaMags()[f];
+        if (!emptyNormal_) emptyNormal_ = n;
+        FSI_CHECK(std::abs(std::abs(n.dot(*emptyNormal_)) - 1.0) < 1e-6, "empty patch '", patch.name,
+                  "' is not planar and parallel to the other empty faces (2-D slabs only)");
+      }
+    }
+  }
+  const int n = m.nCells();
+  const int nb = m.nBoundaryFaces();
+  u_ = VectorField::Zero(n, 3);
+  for (int c = 0; c < n; ++c) u_.row(c) = settings_.initialVelocity.transpose();
+  p_ = Eigen::VectorXd::Constant(n, settings_.initialPressure);
+  ub_ = VectorField::Zero(nb, 3);
+  pb_ = Eigen::VectorXd::Constant(nb, settings_.initialPressure);
+  meshPhi_ = Eigen::VectorXd::Zero(m.nFaces());
+  gradP_ = GradField::Zero(n, 3);
+  volOld_ = m.cellVolumes();
+  volOldOld_ = m.cellVolumes();
+
+  PressureSolver::Kind kind = PressureSolver::Kind::Pcg;
+  if (settings_.pressureSolver == "cholmod" ||
+      (settings_.pressureSolver == "auto" && n <= settings_.cholmodMaxCells))
+    kind = PressureSolver::Kind::Cholmod;
+  pressureSolver_ =
+      std::make_unique<PressureSolver>(kind, settings_.pressureTolerance, settings_.pressureMaxIterations);
+  buildPressureMatrix();
+  setVelocity(u_);
+  updateBoundaryPressure(time_);
+  gradP_ = gradient_(p_, pb_);
+}
+
+FvSolver::~FvSolver() = default;
+
+int FvSolver::patchIndex(const std::string& name) const {
+  const int i = mesh_->findPatch(name);
+  FSI_CHECK(i >= 0, "no mesh patch named '", name, "'");
+  return i;
+}
+
+void FvSolver::buildPressureMatrix() {
+  const Mesh& m = *mesh_;
+  FvMatrix a = fvm::laplacian(m, 1.0, 1);
+  const auto& dca = m.deltaCoeffArea();
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    if (!patchBc_[pi]->fixesPressure()) continue;
+    const Patch& pa = m.patches()[pi];
+    for (int f = pa.start; f < pa.end(); ++f) a.diag[m.owner()[f]] += dca[f];
+  }
+  if (!hasFixedPressure_) a.diag[0] *= 2.0; // reference cell: correction pinned to zero there
+  pattern_.fill(a, pressureMatrix_);
+  pressureSolver_->setMatrix(pressureMatrix_);
+}
+
+void FvSolver::updateBoundaryVelocity(double t) {
+  const Mesh& m = *mesh_;
+  const int nif = m.nInternalFaces();
+  const auto& own = m.owner();
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const PatchCondition& bc = *patchBc_[pi];
+    for (int f = pa.start; f < pa.end(); ++f) {
+      const int b = f - nif;
+      const Vec3 n = m.faceAreas()[f] / m.faceAreaMags()[f];
+      const Vec3 uP = u_.row(own[f]).transpose();
+      switch (bc.type) {
+      case PatchType::Wall:
+      case PatchType::VelocityInlet: ub_.row(b) = bc.velocity(m.faceCentres()[f], n, t).transpose(); break;
+      case PatchType::Symmetry: ub_.row(b) = (uP - uP.dot(n) * n).transpose(); break;
+      default: ub_.row(b) = uP.transpose(); break;
+      }
+    }
+  }
+}
+
+void FvSolver::updateBoundaryPressure(double t) {
+  const Mesh& m = *mesh_;
+  const int nif = m.nInternalFaces();
+  const auto& own = m.owner();
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const PatchCondition& bc = *patchBc_[pi];
+    const double pFixed = bc.fixesPressure() ? bc.pressureAt(t) : 0.0;
+    for (int f = pa.start; f < pa.end(); ++f) {
+      const int c = own[f];
+      if (bc.fixesPressure())
+        pb_[f - nif] = pFixed;
+      else if (bc.type == PatchType::Empty)
+        pb_[f - nif] = p_[c];
+      else
+        pb_[f - nif] = p_[c] + gradP_.row(c).dot(m.delta()[f]);
+    }
+  }
+}
+
+std::array<GradField, 3> FvSolver::velocityGradient() const {
+  return {gradient_(u_.col(0), ub_.col(0)), gradient_(u_.col(1), ub_.col(1)), gradient_(u_.col(2), ub_.col(2))};
+}
+
+void FvSolver::setVelocity(const VectorField& u) {
+  const Mesh& m = *mesh_;
+  FSI_CHECK(u.rows() == m.nCells(), "setVelocity: ", u.rows(), " rows for ", m.nCells(), " cells");
+  u_ = u;
+  updateBoundaryVelocity(time_);
+  phi_ = Eigen::VectorXd::Zero(m.nFaces());
+  const auto& own = m.owner();
+  const auto& nei = m.neighbour();
+  const auto& w = m.weights();
+  const auto& S = m.faceAreas();
+  for (int f = 0; f < m.nInternalFaces(); ++f)
+    phi_[f] = (w[f] * u_.row(own[f]) + (1.0 - w[f]) * u_.row(nei[f])).dot(S[f].transpose());
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const PatchType type = patchBc_[pi]->type;
+    if (type == PatchType::Symmetry || type == PatchType::Empty) continue;
+    for (int f = pa.start; f < pa.end(); ++f) phi_[f] = ub_.row(f - m.nInternalFaces()).dot(S[f].transpose());
+  }
+  phiOld_ = phi_;
+  uOld_ = u_;
+  uOldOld_ = u_;
+}
+
+void FvSolver::setPressure(const Eigen::VectorXd& p) {
+  FSI_CHECK(p.size() == mesh_->nCells(), "setPressure: wrong size");
+  p_ = p;
+  updateBoundaryPressure(time_);
+  gradP_ = gradient_(p_, pb_);
+}
+
+void FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, FvMatrix& m) const {
+  const Mesh& mesh = *mesh_;
+  m = fvm::ddt(mesh, tc, uOld_, uOldOld_, volOld_, volOldOld_);
+  m += fvm::div(mesh, convFlux, 3);
+  m += fvm::laplacian(mesh, nu_, 3);
+  const int nif = mesh.nInternalFaces();
+  const auto& own = mesh.owner();
+  const auto& dca = mesh.deltaCoeffArea();
+  for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
+    const Patch& pa = mesh.patches()[pi];
+    const PatchCondition& bc = *patchBc_[pi];
+    for (int f = pa.start; f < pa.end(); ++f) {
+      const int b = f - nif;
+      const int c = own[f];
+      const double F = convFlux[f];
+      const double g = nu_ * dca[f];
+      switch (bc.type) {
+      case PatchType::Wall:
+      case PatchType::VelocityInlet:
+        m.diag[c] += g;
+        for (int k = 0; k < 3; ++k) m.source(c, k) += (g - F) * ub_(b, k);
+        break;
+      case PatchType::PressureInlet:
+      case PatchType::PressureOutlet: m.diag[c] += F; break;
+      case PatchType::Symmetry:
+        m.diag[c] += g;
+        for (int k = 0; k < 3; ++k) m.source(c, k) += g * ub_(b, k);
+        break;
+      case PatchType::Empty: break;
+      }
+    }
+  }
+  const auto& vol = mesh.cellVolumes();
+  const double rho = settings_.density;
+  for (int c = 0; c < mesh.nCells(); ++c)
+    for (int k = 0; k < 3; ++k) m.source(c, k) -= vol[c] * gradP_(c, k) / rho;
+  const auto gradU = velocityGradient();
+  m.source += fvc::convectionCorrection(mesh, convFlux, u_, gradU, settings_.convection);
+  if (settings_.nonOrthCorrectors > 0) m.source += fvc::laplacianCorrection(mesh, nu_, gradU);
+}
+
+Eigen::VectorXd FvSolver::predictedFlux(double tau) const {
+  const Mesh& m = *mesh_;
+  const int nif = m.nInternalFaces();
+  const auto& own = m.owner();
+  const auto& nei = m.neighbour();
+  const auto& w = m.weights();
+  const auto& S = m.faceAreas();
+  const auto& d = m.delta();
+  const auto& dca = m.deltaCoeffArea();
+  const double k = tau / settings_.density;
+  Eigen::VectorXd phi = Eigen::VectorXd::Zero(m.nFaces());
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nif; ++f) {
+    const int a = own[f], b = nei[f];
+    const Vec3 ubar = (w[f] * u_.row(a) + (1.0 - w[f]) * u_.row(b)).transpose();
+    const Vec3 gbar = (w[f] * gradP_.row(a) + (1.0 - w[f]) * gradP_.row(b)).transpose();
+    phi[f] = ubar.dot(S[f]) + k * dca[f] * (gbar.dot(d[f]) - (p_[b] - p_[a]));
+  }
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const PatchCondition& bc = *patchBc_[pi];
+    for (int f = pa.start; f < pa.end(); ++f) {
+      const int bf = f - nif;
+      const int c = own[f];
+      if (bc.fixesVelocity()) {
+        phi[f] = ub_.row(bf).dot(S[f].transpose());
+      } else if (bc.fixesPressure()) {
+        phi[f] = u_.row(c).dot(S[f].transpose()) + k * dca[f] * (gradP_.row(c).dot(d[f].transpose()) - (pb_[bf] - p_[c]));
+      }
+    }
+  }
+  return phi;
+}
+
+StepReport FvSolver::step(double dt) {
+  FSI_CHECK(dt > 0.0, "time step must be positive");
+  const Mesh& m = *mesh_;
+  const int n = m.nCells();
+  const int nif = m.nInternalFaces();
+  const auto& own = m.owner();
+  const auto& nei = m.neighbour();
+  const auto& dca = m.deltaCoeffArea();
+  const double t1 = time_ + dt;
+  const bool second = settings_.bdf2 && dtOld_ > 0.0;
+  const TimeCoefficients tc = second ? TimeCoefficients::bdf2(dt, dtOld_) : TimeCoefficients::euler(dt);
+  const double tau = 1.0 / tc.c0;
+
+  uOldOld_ = uOld_;
+  uOld_ = u_;
+  volOldOld_ = volOld_;
+  volOld_ = m.cellVolumes();
+  Eigen::VectorXd convFlux = second ? Eigen::VectorXd(2.0 * phi_ - phiOld_) : phi_;
+  convFlux -= meshPhi_;
+  phiOld_ = phi_;
+
+  updateBoundaryVelocity(t1);
+  updateBoundaryPressure(t1);
+  gradP_ = gradient_(p_, pb_);
+
+  StepReport rep;
+  FvMatrix mom(m, 3);
+  for (int outer = 0; outer < settings_.outerCorrectors; ++outer) {
+    if (outer > 0) convFlux = phi_ - meshPhi_;
+    assembleMomentum(tc, convFlux, mom);
+    pattern_.fill(mom, momentumMatrix_);
+    rep.momentum = SolveStatus{};
+    for (int k = 0; k < 3; ++k) {
+      if (emptyNormal_ && std::abs((*emptyNormal_)[k]) > 1.0 - 1e-12) {
+        u_.col(k).setZero();
+        continue;
+      }
+      Eigen::VectorXd x = u_.col(k);
+      const Eigen::VectorXd b = mom.source.col(k);
+      const SolveStatus st =
+          solveBiCGStab(momentumMatrix_, b, x, settings_.momentumTolerance, settings_.momentumMaxIterations);
+      u_.col(k) = x;
+      if (!st.converged) rep.converged = false;
+      if (st.finalResidual >= rep.momentum.finalResidual) rep.momentum = st;
+    }
+    if (emptyNormal_) {
+      const Vec3 en = *emptyNormal_;
+      for (int c = 0; c < n; ++c) u_.row(c) -= u_.row(c).dot(en.transpose()) * en.transpose();
+    }
+    updateBoundaryVelocity(t1);
+
+    // pressure correction psi = tau p' / rho
+    const Eigen::VectorXd phiStar = predictedFlux(tau);
+    const Eigen::VectorXd divStar = fvc::div(m, phiStar);
+    Eigen::VectorXd psi = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd psiB = Eigen::VectorXd::Zero(m.nBoundaryFaces());
+    Eigen::VectorXd kflux = Eigen::VectorXd::Zero(m.nFaces());
+    GradField gpsi;
+    auto psiBoundary = [&] {
+      for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+        const Patch& pa = m.patches()[pi];
+        const bool fixed = patchBc_[pi]->fixesPressure();
+        for (int f = pa.start; f < pa.end(); ++f) psiB[f - nif] = fixed ? 0.0 : psi[own[f]];
+      }
+    };
+    for (int corr = 0; corr <= settings_.nonOrthCorrectors; ++corr) {
+      Eigen::VectorXd rhs = -divStar;
+      if (corr > 0) rhs += fvc::nonOrthFlux(m, fvc::interpolate(m, gpsi), &kflux);
+      const SolveStatus st = pressureSolver_->solve(rhs, psi);
+      rep.pressure = st;
+      if (!st.converged) rep.converged = false;
+      psiBoundary();
+      gpsi = gradient_(psi, psiB);
+    }
+    phi_ = phiStar;
+    for (int f = 0; f < nif; ++f) phi_[f] -= (psi[nei[f]] - psi[own[f]]) * dca[f] + kflux[f];
+    for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+      if (!patchBc_[pi]->fixesPressure()) continue;
+      const Patch& pa = m.patches()[pi];
+      for (int f = pa.start; f < pa.end(); ++f) phi_[f] += psi[own[f]] * dca[f];
+    }
+    u_ -= gpsi;
+    if (emptyNormal_) {
+      const Vec3 en = *emptyNormal_;
+      for (int c = 0; c < n; ++c) u_.row(c) -= u_.row(c).dot(en.transpose()) * en.transpose();
+    }
+    p_ += (settings_.density / tau) * psi;
+    updateBoundaryVelocity(t1);
+    updateBoundaryPressure(t1);
+    gradP_ = gradient_(p_, pb_);
+  }
+
+  // diagnostics
+  const Eigen::VectorXd divPhi = fvc::div(m, phi_);
+  Eigen::VectorXd sumAbs = Eigen::VectorXd::Zero(n);
+  for (int f = 0; f < m.nFaces(); ++f) {
+    const double a = std::abs(phi_[f] - meshPhi_[f]);
+    sumAbs[own[f]] += a;
+    if (f < nif) sumAbs[nei[f]] += a;
+  }
+  for (int c = 0; c < n; ++c) {
+    const double v = m.cellVolumes()[c];
+    rep.courant = std::max(rep.courant, 0.5 * sumAbs[c] * dt / v);
+    rep.continuityError = std::max(rep.continuityError, std::abs(divPhi[c]) * dt / v);
+  }
+  if (!rep.converged)
+    common::logWarning("fv: linear solve not converged at t = ", t1, " (momentum residual ",
+                       rep.momentum.finalResidual, ", pressure residual ", rep.pressure.finalResidual, ")");
+  FSI_CHECK(u_.allFinite() && p_.allFinite(), "fv: solution diverged at t = ", t1, " (Courant number ",
+            rep.courant, "); reduce the time step");
+  time_ = t1;
+  dtOld_ = dt;
+  ++steps_;
+  rep.time = t1;
+  return rep;
+}
+
+PatchLoads FvSolver::loads(const std::string& patch, const Vec3& point, const Vec3& axis) const {
+  return computePatchLoads(*mesh_, patchIndex(patch), pb_, u_, ub_, settings_.viscosity, point, axis);
+}
+
+double FvSolver::patchFlowRate(const std::string& patch) const {
+  const Patch& pa = mesh_->patches()[patchIndex(patch)];
+  double q = 0.0;
+  for (int f = pa.start; f < pa.end(); ++f) q += phi_[f];
+  return q;
+}
+
+double FvSolver::patchMeanPressure(const std::string& patch) const {
+  const Patch& pa = mesh_->patches()[patchIndex(patch)];
+  double pa_ = 0.0, a = 0.0;
+  for (int f = pa.start; f < pa.end(); ++f) {
+    pa_ += pb_[f - mesh_->nInternalFaces()] * mesh_->faceAreaMags()[f];
+    a += mesh_->faceAreaMags()[f];
+  }
+  return a > 0 ? pa_ / a : 0.0;
+}
+
+int FvSolver::findCell(const Vec3& point) const {
+  const auto& cc = mesh_->cellCentres();
+  int best = 0;
+  double bestD = (cc[0] - point).squaredNorm();
+  for (int c = 1; c < mesh_->nCells(); ++c) {
+    const double d = (cc[c] - point).squaredNorm();
+    if (d < bestD) {
+      bestD = d;
+      best = c;
+    }
+  }
+  return best;
+}
+
+std::vector<ProbeValue> FvSolver::sample(const std::vector<Vec3>& points, const std::vector<int>& cells) const {
+  assert(points.size() == cells.size());
+  const auto gradU = velocityGradient();
+  std::vector<ProbeValue> out(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const int c = cells[i];
+    const Vec3 dx = points[i] - mesh_->cellCentres()[c];
+    out[i].cell = c;
+    out[i].pressure = p_[c] + gradP_.row(c).dot(dx.transpose());
+    for (int k = 0; k < 3; ++k) out[i].velocity[k] = u_(c, k) + gradU[k].row(c).dot(dx.transpose());
+  }
+  return out;
+}
+
+FvSolver::State FvSolver::saveState() const {
+  return State{u_, uOld_, p_, phi_, phiOld_, time_, dtOld_, steps_};
+}
+
+void FvSolver::restoreState(const State& s) {
+  u_ = s.u;
+  uOld_ = s.uOld;
+  p_ = s.p;
+  phi_ = s.phi;
+  phiOld_ = s.phiOld;
+  time_ = s.time;
+  dtOld_ = s.dtOld;
+  steps_ = s.steps;
+  updateBoundaryVelocity(time_);
+  updateBoundaryPressure(time_);
+  gradP_ = gradient_(p_, pb_);
+}
+
+} // namespace fsi::fluid::fv

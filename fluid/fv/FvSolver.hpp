@@ -1,0 +1,130 @@
+#pragma once
+/// \file FvSolver.hpp
+/// Cell-centred finite-volume solver of the incompressible laminar Navier-Stokes equations:
+/// BDF2 in time, collocated incremental pressure correction with Rhie-Chow face fluxes,
+/// face fluxes split into absolute and mesh parts so that a moving mesh only adds the mesh flux.
+
+#include "fluid/fv/Fields.hpp"
+#include "fluid/fv/FvMatrix.hpp"
+#include "fluid/fv/FvSettings.hpp"
+#include "fluid/fv/Fvm.hpp"
+#include "fluid/fv/Gradient.hpp"
+#include "fluid/fv/LinearSolver.hpp"
+#include "fluid/fv/Loads.hpp"
+#include "fluid/fv/Mesh.hpp"
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace fsi::fluid::fv {
+
+/// Figures of one time step.
+struct StepReport {
+  double time = 0.0;            ///< time at the end of the step [s]
+  double courant = 0.0;         ///< largest cell Courant number [-]
+  double continuityError = 0.0; ///< largest |div(phi)| dt / V after the correction [-]
+  SolveStatus momentum;         ///< worst momentum component solve of the last outer iteration
+  SolveStatus pressure;         ///< last pressure solve
+  bool converged = true;        ///< every linear solve reached its tolerance
+};
+
+/// A sample of the solution at a point.
+struct ProbeValue {
+  Vec3 velocity = Vec3::Zero(); ///< [m/s]
+  double pressure = 0.0;        ///< [Pa]
+  int cell = -1;                ///< cell used
+};
+
+/// Incompressible laminar flow solver on a mesh it owns.
+class FvSolver {
+public:
+  /// Takes the mesh and settings; every mesh patch must have a condition (fsi::Error otherwise).
+  FvSolver(std::unique_ptr<Mesh> mesh, FvSettings settings);
+  ~FvSolver();
+
+  /// Complete time-level state (for repeating a coupling window).
+  struct State {
+    VectorField u, uOld;
+    Eigen::VectorXd p, phi, phiOld;
+    double time = 0.0, dtOld = 0.0;
+    long steps = 0;
+  };
+
+  /// Advances the solution from time() by dt [s].
+  StepReport step(double dt);
+  /// Current time [s].
+  double time() const { return time_; }
+  /// Sets the current time [s] (before the first step).
+  void setTime(double t) { time_ = t; }
+  /// Number of steps taken.
+  long steps() const { return steps_; }
+
+  /// The mesh.
+  const Mesh& mesh() const { return *mesh_; }
+  /// The settings.
+  const FvSettings& settings() const { return settings_; }
+  /// Cell velocities [m/s].
+  const VectorField& velocity() const { return u_; }
+  /// Cell pressures [Pa].
+  const Eigen::VectorXd& pressure() const { return p_; }
+  /// Absolute volumetric face fluxes [m^3/s] (along the face area vectors).
+  const Eigen::VectorXd& faceFlux() const { return phi_; }
+  /// Face fluxes of the mesh motion [m^3/s] (zero on a static mesh).
+  const Eigen::VectorXd& meshFlux() const { return meshPhi_; }
+  /// Boundary-face pressures [Pa], indexed face - nInternalFaces.
+  const Eigen::VectorXd& boundaryPressure() const { return pb_; }
+  /// Boundary-face velocities [m/s], indexed face - nInternalFaces.
+  const VectorField& boundaryVelocity() const { return ub_; }
+
+  /// Replaces the velocity field (e.g. an initial condition) and recomputes the face fluxes.
+  void setVelocity(const VectorField& u);
+  /// Replaces the pressure field [Pa].
+  void setPressure(const Eigen::VectorXd& p);
+
+  /// Loads on the named patch about the axis through `point` along `axis`.
+  PatchLoads loads(const std::string& patch, const Vec3& point, const Vec3& axis) const;
+  /// Net volume flow out of the domain through the named patch [m^3/s].
+  double patchFlowRate(const std::string& patch) const;
+  /// Area-weighted mean pressure on the named patch [Pa].
+  double patchMeanPressure(const std::string& patch) const;
+  /// Cell containing (or nearest to) a point.
+  int findCell(const Vec3& point) const;
+  /// Solution at points by linear reconstruction in the given cells (findCell() of each point).
+  std::vector<ProbeValue> sample(const std::vector<Vec3>& points, const std::vector<int>& cells) const;
+
+  /// Copies the current state.
+  State saveState() const;
+  /// Restores a state copied by saveState().
+  void restoreState(const State& state);
+
+private:
+  void updateBoundaryVelocity(double t);
+  void updateBoundaryPressure(double t);
+  std::array<GradField, 3> velocityGradient() const;
+  void assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, FvMatrix& m) const;
+  Eigen::VectorXd predictedFlux(double tau) const;
+  void buildPressureMatrix();
+  int patchIndex(const std::string& name) const;
+
+  std::unique_ptr<Mesh> mesh_;
+  FvSettings settings_;
+  double nu_ = 0.0;
+  std::vector<const PatchCondition*> patchBc_;
+  std::optional<Vec3> emptyNormal_;
+  Gradient gradient_;
+  MatrixPattern pattern_;
+  SparseMatrixRM momentumMatrix_, pressureMatrix_;
+  std::unique_ptr<PressureSolver> pressureSolver_;
+  bool hasFixedPressure_ = false;
+
+  VectorField u_, uOld_, uOldOld_, ub_;
+  Eigen::VectorXd p_, pb_, phi_, phiOld_, meshPhi_;
+  GradField gradP_;
+  std::vector<double> volOld_, volOldOld_;
+  double time_ = 0.0, dtOld_ = 0.0;
+  long steps_ = 0;
+};
+
+} // namespace fsi::fluid::fv

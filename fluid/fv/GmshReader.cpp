@@ -1,0 +1,152 @@
+#include "fluid/fv/GmshReader.hpp"
+
+#include "common/Error.hpp"
+
+#include <gmsh.h>
+
+#include <map>
+#include <mutex>
+#include <unordered_map>
+
+namespace fsi::fluid::fv {
+
+namespace {
+std::once_flag gmshOnce;
+
+std::string physicalName(int dim, int tag) {
+  std::string name;
+  gmsh::model::getPhysicalName(dim, tag, name);
+  return name.empty() ? ("physical_" + std::to_string(dim) + "_" + std::to_string(tag)) : name;
+}
+} // namespace
+
+void ensureGmshInitialized() {
+  std::call_once(gmshOnce, [] {
+    gmsh::initialize(0, nullptr, false);
+    gmsh::option::setNumber("General.Terminal", 0);
+    gmsh::option::setNumber("General.Verbosity", 2);
+  });
+}
+
+Mesh meshFromGmshModel() {
+  std::vector<std::size_t> nodeTags;
+  std::vector<double> coords, param;
+  gmsh::model::mesh::getNodes(nodeTags, coords, param, -1, -1, false, false);
+  FSI_CHECK(!nodeTags.empty(), "gmsh model has no nodes");
+  std::unordered_map<std::size_t, int> nodeIndex;
+  nodeIndex.reserve(nodeTags.size() * 2);
+  std::vector<Vec3> points(nodeTags.size());
+  for (std::size_t i = 0; i < nodeTags.size(); ++i) {
+    nodeIndex[nodeTags[i]] = static_cast<int>(i);
+    points[i] = Vec3(coords[3 * i], coords[3 * i + 1], coords[3 * i + 2]);
+  }
+  auto index = [&](std::size_t tag) {
+    auto it = nodeIndex.find(tag);
+    FSI_CHECK(it != nodeIndex.end(), "gmsh mesh refers to undefined node ", tag);
+    return it->second;
+  };
+
+  std::vector<CellShape> shapes;
+  std::vector<std::vector<int>> cells;
+  std::vector<int> zones;
+  std::vector<std::string> zoneNames;
+  auto addVolumeElements = [&](int entity, int zone) {
+    std::vector<int> types;
+    std::vector<std::vector<std::size_t>> tags, nodes;
+    gmsh::model::mesh::getElements(types, tags, nodes, 3, entity);
+    for (std::size_t t = 0; t < types.size(); ++t) {
+      CellShape shape;
+      std::size_t nn;
+      switch (types[t]) {
+      case 4: shape = CellShape::Tetrahedron; nn = 4; break;
+      case 5: shape = CellShape::Hexahedron; nn = 8; break;
+      case 6: shape = CellShape::Prism; nn = 6; break;
+      case 7: shape = CellShape::Pyramid; nn = 5; break;
+      default:
+        FSI_CHECK(false, "gmsh mesh: unsupported 3-D element type ", types[t],
+                  " (only linear tetrahedra, hexahedra, prisms and pyramids)");
+      }
+      for (std::size_t e = 0; e < tags[t].size(); ++e) {
+        std::vector<int> cn(nn);
+        for (std::size_t k = 0; k < nn; ++k) cn[k] = index(nodes[t][e * nn + k]);
+        shapes.push_back(shape);
+        cells.push_back(std::move(cn));
+        zones.push_back(zone);
+      }
+    }
+  };
+  gmsh::vectorpair volGroups;
+  gmsh::model::getPhysicalGroups(volGroups, 3);
+  if (volGroups.empty()) {
+    zoneNames.push_back("fluid");
+    gmsh::vectorpair ents;
+    gmsh::model::getEntities(ents, 3);
+    for (const auto& [d, tag] : ents) addVolumeElements(tag, 0);
+  } else {
+    for (const auto& [d, ptag] : volGroups) {
+      const int zone = static_cast<int>(zoneNames.size());
+      zoneNames.push_back(physicalName(3, ptag));
+      std::vector<int> ents;
+      gmsh::model::getEntitiesForPhysicalGroup(3, ptag, ents);
+      for (int e : ents) addVolumeElements(e, zone);
+    }
+  }
+  FSI_CHECK(!cells.empty(), "gmsh mesh has no 3-D elements");
+
+  std::vector<std::vector<int>> bfaces;
+  std::vector<int> bpatch;
+  std::vector<std::string> patchNames;
+  gmsh::vectorpair surfGroups;
+  gmsh::model::getPhysicalGroups(surfGroups, 2);
+  for (const auto& [d, ptag] : surfGroups) {
+    const int patch = static_cast<int>(patchNames.size());
+    patchNames.push_back(physicalName(2, ptag));
+    std::vector<int> ents;
+    gmsh::model::getEntitiesForPhysicalGroup(2, ptag, ents);
+    for (int ent : ents) {
+      std::vector<int> types;
+      std::vector<std::vector<std::size_t>> tags, nodes;
+      gmsh::model::mesh::getElements(types, tags, nodes, 2, ent);
+      for (std::size_t t = 0; t < types.size(); ++t) {
+        std::size_t nn;
+        switch (types[t]) {
+        case 2: nn = 3; break;
+        case 3: nn = 4; break;
+        default: FSI_CHECK(false, "gmsh mesh: unsupported 2-D element type ", types[t], " in ", patchNames.back());
+        }
+        for (std::size_t e = 0; e < tags[t].size(); ++e) {
+          std::vector<int> fn(nn);
+          for (std::size_t k = 0; k < nn; ++k) fn[k] = index(nodes[t][e * nn + k]);
+          bfaces.push_back(std::move(fn));
+          bpatch.push_back(patch);
+        }
+      }
+    }
+  }
+  FSI_CHECK(!patchNames.empty(), "gmsh mesh has no 2-D physical groups naming the boundary patches");
+  return Mesh(std::move(points), std::move(shapes), std::move(cells), bfaces, bpatch, std::move(patchNames),
+              std::move(zones), std::move(zoneNames));
+}
+
+Mesh readGmshMesh(const std::filesystem::path& file) {
+  FSI_CHECK(std::filesystem::is_regular_file(file), "mesh file ", file.string(), " does not exist");
+  ensureGmshInitialized();
+  gmsh::clear();
+  try {
+    gmsh::open(file.string());
+  } catch (const std::exception& e) {
+    FSI_CHECK(false, "cannot read mesh file ", file.string(), ": ", e.what());
+  } catch (...) {
+    FSI_CHECK(false, "cannot read mesh file ", file.string());
+  }
+  try {
+    Mesh mesh = meshFromGmshModel();
+    gmsh::clear();
+    return mesh;
+  } catch (const fsi::Error& e) {
+    gmsh::clear();
+    throw fsi::Error(file.string() + ": " + e.what());
+  }
+}
+
+} // namespace fsi::fluid::fv

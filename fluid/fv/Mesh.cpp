@@ -1,0 +1,341 @@
+#include "fluid/fv/Mesh.hpp"
+
+#include "common/Error.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+namespace fsi::fluid::fv {
+
+namespace {
+
+using FaceKey = std::array<int, 4>;
+
+FaceKey makeKey(const std::vector<int>& nodes) {
+  FaceKey key{-1, -1, -1, -1};
+  assert(nodes.size() <= 4);
+  const std::size_t n = nodes.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    int v = nodes[i];
+    std::size_t j = i;
+    for (; j > 0 && key[j - 1] > v; --j) key[j] = key[j - 1];
+    key[j] = v;
+  }
+  return key;
+}
+
+struct FaceKeyHash {
+  std::size_t operator()(const FaceKey& k) const {
+    std::size_t h = 1469598103934665603ull;
+    for (int v : k) h = (h ^ static_cast<std::size_t>(v + 1)) * 1099511628211ull;
+    return h;
+  }
+};
+
+/// Centre and area vector of a polygon by triangle fan about the vertex average.
+void polygonGeometry(const std::vector<Vec3>& pts, const std::vector<int>& nodes, Vec3& centre, Vec3& area) {
+  const std::size_t n = nodes.size();
+  if (n == 3) {
+    const Vec3& a = pts[nodes[0]];
+    const Vec3& b = pts[nodes[1]];
+    const Vec3& c = pts[nodes[2]];
+    centre = (a + b + c) / 3.0;
+    area = 0.5 * (b - a).cross(c - a);
+    return;
+  }
+  Vec3 avg = Vec3::Zero();
+  for (int v : nodes) avg += pts[v];
+  avg /= static_cast<double>(n);
+  Vec3 sumN = Vec3::Zero(), sumAc = Vec3::Zero();
+  double sumA = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3& p = pts[nodes[i]];
+    const Vec3& q = pts[nodes[(i + 1) % n]];
+    const Vec3 c = p + q + avg;
+    const Vec3 nrm = (q - p).cross(avg - p);
+    const double a = nrm.norm();
+    sumN += nrm;
+    sumA += a;
+    sumAc += a * c;
+  }
+  centre = sumA > 0 ? Vec3(sumAc / (3.0 * sumA)) : avg;
+  area = 0.5 * sumN;
+}
+
+double signedVolume(const std::vector<Vec3>& pts, CellShape shape, const std::vector<int>& nodes) {
+  Vec3 cEst = Vec3::Zero();
+  for (int v : nodes) cEst += pts[v];
+  cEst /= static_cast<double>(nodes.size());
+  double vol = 0.0;
+  std::vector<int> fn;
+  for (const auto& lf : shapeFaces(shape)) {
+    fn.clear();
+    for (int l : lf) fn.push_back(nodes[l]);
+    Vec3 c, s;
+    polygonGeometry(pts, fn, c, s);
+    vol += s.dot(c - cEst);
+  }
+  return vol / 3.0;
+}
+
+} // namespace
+
+const std::vector<std::vector<int>>& shapeFaces(CellShape shape) {
+  static const std::vector<std::vector<int>> tet{{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {3, 1, 2}};
+  static const std::vector<std::vector<int>> hex{{0, 3, 2, 1}, {0, 1, 5, 4}, {0, 4, 7, 3},
+                                                 {1, 2, 6, 5}, {2, 3, 7, 6}, {4, 5, 6, 7}};
+  static const std::vector<std::vector<int>> prism{{0, 2, 1}, {3, 4, 5}, {0, 1, 4, 3}, {0, 3, 5, 2}, {1, 2, 5, 4}};
+  static const std::vector<std::vector<int>> pyramid{{0, 3, 2, 1}, {0, 1, 4}, {3, 0, 4}, {1, 2, 4}, {2, 3, 4}};
+  switch (shape) {
+  case CellShape::Tetrahedron: return tet;
+  case CellShape::Hexahedron: return hex;
+  case CellShape::Prism: return prism;
+  case CellShape::Pyramid: return pyramid;
+  }
+  return tet;
+}
+
+Mesh::Mesh(std::vector<Vec3> points, std::vector<CellShape> shapes, std::vector<std::vector<int>> cellNodes,
+           const std::vector<std::vector<int>>& boundaryFaces, const std::vector<int>& boundaryPatch,
+           std::vector<std::string> patchNames, std::vector<int> cellZones, std::vector<std::string> zoneNames)
+    : points_(std::move(points)), shapes_(std::move(shapes)), cellNodes_(std::move(cellNodes)),
+      cellZones_(std::move(cellZones)), zoneNames_(std::move(zoneNames)) {
+  FSI_CHECK(!cellNodes_.empty(), "mesh has no 3-D cells");
+  FSI_CHECK(shapes_.size() == cellNodes_.size(), "mesh: one shape per cell expected");
+  FSI_CHECK(boundaryFaces.size() == boundaryPatch.size(), "mesh: one patch index per boundary face expected");
+  if (cellZones_.empty()) {
+    cellZones_.assign(cellNodes_.size(), 0);
+    if (zoneNames_.empty()) zoneNames_.push_back("fluid");
+  }
+  for (std::size_t c = 0; c < cellNodes_.size(); ++c) {
+    for (int v : cellNodes_[c])
+      FSI_CHECK(v >= 0 && v < static_cast<int>(points_.size()), "mesh: cell ", c, " refers to missing node ", v);
+    const double vol = signedVolume(points_, shapes_[c], cellNodes_[c]);
+    Vec3 centre = Vec3::Zero();
+    for (int v : cellNodes_[c]) centre += points_[v];
+    centre /= static_cast<double>(cellNodes_[c].size());
+    FSI_CHECK(vol > 0.0, "mesh: inverted or degenerate cell ", c, " (signed volume ", vol, " m^3) near (",
+              centre.x(), ", ", centre.y(), ", ", centre.z(), ")");
+  }
+  buildTopology(boundaryFaces, boundaryPatch, patchNames);
+  computeGeometry();
+  computeQuality();
+}
+
+int Mesh::findPatch(const std::string& name) const {
+  for (std::size_t i = 0; i < patches_.size(); ++i)
+    if (patches_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Mesh::buildTopology(const std::vector<std::vector<int>>& boundaryFaces, const std::vector<int>& boundaryPatch,
+                         const std::vector<std::string>& patchNames) {
+  struct Entry {
+    FaceKey key;
+    int cell;
+    int local;
+  };
+  std::vector<Entry> entries;
+  std::size_t total = 0;
+  for (std::size_t c = 0; c < cellNodes_.size(); ++c) total += shapeFaces(shapes_[c]).size();
+  entries.reserve(total);
+  std::vector<int> fn;
+  for (std::size_t c = 0; c < cellNodes_.size(); ++c) {
+    const auto& lfs = shapeFaces(shapes_[c]);
+    for (std::size_t l = 0; l < lfs.size(); ++l) {
+      fn.clear();
+      for (int i : lfs[l]) fn.push_back(cellNodes_[c][i]);
+      entries.push_back({makeKey(fn), static_cast<int>(c), static_cast<int>(l)});
+    }
+  }
+  std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+    return a.key != b.key ? a.key < b.key : a.cell < b.cell;
+  });
+
+  auto localNodes = [&](int cell, int local) {
+    std::vector<int> nodes;
+    for (int i : shapeFaces(shapes_[cell])[local]) nodes.push_back(cellNodes_[cell][i]);
+    return nodes;
+  };
+
+  struct Internal {
+    int own, nei, local;
+  };
+  std::vector<Internal> internal;
+  std::vector<Entry> single;
+  for (std::size_t i = 0; i < entries.size();) {
+    std::size_t j = i + 1;
+    while (j < entries.size() && entries[j].key == entries[i].key) ++j;
+    FSI_CHECK(j - i <= 2, "mesh: a face is shared by ", j - i, " cells (non-manifold mesh)");
+    if (j - i == 2) {
+      internal.push_back({entries[i].cell, entries[i + 1].cell, entries[i].local});
+    } else {
+      single.push_back(entries[i]);
+    }
+    i = j;
+  }
+  std::sort(internal.begin(), internal.end(),
+            [](const Internal& a, const Internal& b) { return a.own != b.own ? a.own < b.own : a.nei < b.nei; });
+
+  std::unordered_map<FaceKey, int, FaceKeyHash> bmap;
+  bmap.reserve(boundaryFaces.size() * 2);
+  for (std::size_t b = 0; b < boundaryFaces.size(); ++b) bmap.emplace(makeKey(boundaryFaces[b]), boundaryPatch[b]);
+
+  const int nPatches = static_cast<int>(patchNames.size());
+  std::vector<std::vector<Entry>> perPatch(nPatches);
+  std::vector<Entry> unassigned;
+  for (const auto& e : single) {
+    auto it = bmap.find(e.key);
+    if (it == bmap.end())
+      unassigned.push_back(e);
+    else
+      perPatch[it->second].push_back(e);
+  }
+  if (!unassigned.empty()) {
+    const auto nodes = localNodes(unassigned.front().cell, unassigned.front().local);
+    Vec3 c = Vec3::Zero();
+    for (int v : nodes) c += points_[v];
+    c /= static_cast<double>(nodes.size());
+    FSI_CHECK(false, "mesh: ", unassigned.size(),
+              " boundary faces belong to no physical surface group (patch); first near (", c.x(), ", ", c.y(), ", ",
+              c.z(), ")");
+  }
+
+  nInternal_ = static_cast<int>(internal.size());
+  const std::size_t nf = internal.size() + single.size();
+  owner_.reserve(nf);
+  neighbour_.reserve(internal.size());
+  faceNodes_.reserve(nf);
+  for (const auto& f : internal) {
+    owner_.push_back(f.own);
+    neighbour_.push_back(f.nei);
+    faceNodes_.push_back(localNodes(f.own, f.local));
+  }
+  for (int p = 0; p < nPatches; ++p) {
+    auto& list = perPatch[p];
+    std::sort(list.begin(), list.end(), [](const Entry& a, const Entry& b) { return a.cell < b.cell; });
+    Patch patch{patchNames[p], static_cast<int>(owner_.size()), static_cast<int>(list.size())};
+    for (const auto& e : list) {
+      owner_.push_back(e.cell);
+      faceNodes_.push_back(localNodes(e.cell, e.local));
+    }
+    patches_.push_back(patch);
+  }
+  cellFaces_.assign(cellNodes_.size(), {});
+  for (int f = 0; f < nFaces(); ++f) {
+    cellFaces_[owner_[f]].push_back(f);
+    if (f < nInternal_) cellFaces_[neighbour_[f]].push_back(f);
+  }
+}
+
+void Mesh::computeGeometry() {
+  const int nf = nFaces();
+  const int nc = static_cast<int>(cellNodes_.size());
+  faceCentres_.assign(nf, Vec3::Zero());
+  faceAreas_.assign(nf, Vec3::Zero());
+  faceAreaMags_.assign(nf, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nf; ++f) {
+    polygonGeometry(points_, faceNodes_[f], faceCentres_[f], faceAreas_[f]);
+    faceAreaMags_[f] = faceAreas_[f].norm();
+  }
+  cellCentres_.assign(nc, Vec3::Zero());
+  cellVolumes_.assign(nc, 0.0);
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < nc; ++c) {
+    Vec3 cEst = Vec3::Zero();
+    for (int f : cellFaces_[c]) cEst += faceCentres_[f];
+    cEst /= static_cast<double>(cellFaces_[c].size());
+    double sumV = 0.0;
+    Vec3 sumVc = Vec3::Zero();
+    for (int f : cellFaces_[c]) {
+      const double sign = owner_[f] == c ? 1.0 : -1.0;
+      const double pyr = sign * faceAreas_[f].dot(faceCentres_[f] - cEst);
+      sumV += pyr;
+      sumVc += pyr * (0.75 * faceCentres_[f] + 0.25 * cEst);
+    }
+    cellVolumes_[c] = sumV / 3.0;
+    cellCentres_[c] = std::abs(sumV) > 0 ? Vec3(sumVc / sumV) : cEst;
+  }
+  weights_.assign(nf, 1.0);
+  delta_.assign(nf, Vec3::Zero());
+  deltaCoeffArea_.assign(nf, 0.0);
+  nonOrthCorr_.assign(nf, Vec3::Zero());
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nf; ++f) {
+    const Vec3& S = faceAreas_[f];
+    const Vec3& co = cellCentres_[owner_[f]];
+    Vec3 d;
+    if (f < nInternal_) {
+      const Vec3& cn = cellCentres_[neighbour_[f]];
+      d = cn - co;
+      const double dOwn = S.dot(faceCentres_[f] - co);
+      const double dNei = S.dot(cn - faceCentres_[f]);
+      weights_[f] = (dOwn + dNei) != 0.0 ? dNei / (dOwn + dNei) : 0.5;
+    } else {
+      d = faceCentres_[f] - co;
+    }
+    delta_[f] = d;
+    const double dS = std::max(d.dot(S), 1e-3 * d.norm() * S.norm());
+    deltaCoeffArea_[f] = S.squaredNorm() / dS;
+    nonOrthCorr_[f] = S - d * (S.squaredNorm() / dS);
+  }
+}
+
+void Mesh::computeQuality() {
+  const int nc = nCells();
+  cellNonOrth_.assign(nc, 0.0);
+  cellSkew_.assign(nc, 0.0);
+  quality_ = MeshQuality{};
+  double sumNonOrth = 0.0;
+  constexpr double rad2deg = 180.0 / 3.14159265358979323846;
+  for (int f = 0; f < nInternal_; ++f) {
+    const Vec3& S = faceAreas_[f];
+    const Vec3& d = delta_[f];
+    const double cosang = std::clamp(d.dot(S) / (d.norm() * S.norm()), -1.0, 1.0);
+    const double angle = std::acos(cosang) * rad2deg;
+    const Vec3& co = cellCentres_[owner_[f]];
+    const double t = S.dot(faceCentres_[f] - co) / S.dot(d);
+    const Vec3 xi = co + t * d;
+    const double skew = (faceCentres_[f] - xi).norm() / d.norm();
+    for (int c : {owner_[f], neighbour_[f]}) {
+      cellNonOrth_[c] = std::max(cellNonOrth_[c], angle);
+      cellSkew_[c] = std::max(cellSkew_[c], skew);
+    }
+    quality_.maxNonOrthogonality = std::max(quality_.maxNonOrthogonality, angle);
+    quality_.maxSkewness = std::max(quality_.maxSkewness, skew);
+    sumNonOrth += angle;
+  }
+  quality_.meanNonOrthogonality = nInternal_ > 0 ? sumNonOrth / nInternal_ : 0.0;
+  quality_.minVolume = *std::min_element(cellVolumes_.begin(), cellVolumes_.end());
+  quality_.maxVolume = *std::max_element(cellVolumes_.begin(), cellVolumes_.end());
+  quality_.totalVolume = std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
+  FSI_CHECK(quality_.minVolume > 0.0, "mesh: a cell has non-positive volume ", quality_.minVolume, " m^3");
+}
+
+std::vector<double> Mesh::movePoints(const std::vector<Vec3>& newPoints) {
+  FSI_CHECK(newPoints.size() == points_.size(), "movePoints: ", newPoints.size(), " points given, ",
+            points_.size(), " expected");
+  const int nf = nFaces();
+  std::vector<double> swept(nf, 0.0);
+  std::vector<Vec3> mid(points_.size());
+  for (std::size_t i = 0; i < mid.size(); ++i) mid[i] = 0.5 * (points_[i] + newPoints[i]);
+#pragma omp parallel for schedule(static)
+  for (int f = 0; f < nf; ++f) {
+    Vec3 c, s;
+    polygonGeometry(mid, faceNodes_[f], c, s);
+    Vec3 disp = Vec3::Zero();
+    for (int v : faceNodes_[f]) disp += newPoints[v] - points_[v];
+    disp /= static_cast<double>(faceNodes_[f].size());
+    swept[f] = disp.dot(s);
+  }
+  points_ = newPoints;
+  computeGeometry();
+  computeQuality();
+  return swept;
+}
+
+} // namespace fsi::fluid::fv

@@ -1,0 +1,140 @@
+#pragma once
+/// \file Mesh.hpp
+/// Face-based unstructured finite-volume mesh: owner/neighbour connectivity, boundary patches,
+/// geometry and quality metrics. Geometry can be recomputed from moved points (ALE).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace fsi::fluid::fv {
+
+/// Three-component real vector [unit of the quantity].
+using Vec3 = Eigen::Vector3d;
+
+/// Shape of a linear 3-D cell as read from the mesh file.
+enum class CellShape : std::uint8_t { Tetrahedron, Hexahedron, Prism, Pyramid };
+
+/// A named contiguous range of boundary faces.
+struct Patch {
+  std::string name;   ///< physical group name
+  int start = 0;      ///< first face index (global face numbering)
+  int size = 0;       ///< number of faces
+  /// One past the last face index.
+  int end() const { return start + size; }
+};
+
+/// Quality summary of a mesh.
+struct MeshQuality {
+  double maxNonOrthogonality = 0.0;  ///< largest angle between d and S over internal faces [deg]
+  double meanNonOrthogonality = 0.0; ///< mean of that angle over internal faces [deg]
+  double maxSkewness = 0.0;          ///< largest OpenFOAM-style face skewness [-]
+  double minVolume = 0.0;            ///< smallest cell volume [m^3]
+  double maxVolume = 0.0;            ///< largest cell volume [m^3]
+  double totalVolume = 0.0;          ///< sum of cell volumes [m^3]
+};
+
+/// Unstructured mesh with faces ordered internal first, then boundary faces patch by patch.
+/// Internal face area vectors point from owner to neighbour; boundary ones point out of the domain.
+class Mesh {
+public:
+  /// Builds the mesh from points, cells (shape + node indices) and boundary faces.
+  /// `cellZones` gives a zone index per cell (may be empty); `boundaryFaces` lists each boundary
+  /// face by its node indices and `boundaryPatch` the patch index of each of them.
+  /// Throws fsi::Error for inverted cells, unmatched faces or faces shared by more than two cells.
+  Mesh(std::vector<Vec3> points, std::vector<CellShape> shapes, std::vector<std::vector<int>> cellNodes,
+       const std::vector<std::vector<int>>& boundaryFaces, const std::vector<int>& boundaryPatch,
+       std::vector<std::string> patchNames, std::vector<int> cellZones = {},
+       std::vector<std::string> zoneNames = {});
+
+  /// Number of cells.
+  int nCells() const { return static_cast<int>(cellVolumes_.size()); }
+  /// Number of faces (internal and boundary).
+  int nFaces() const { return static_cast<int>(owner_.size()); }
+  /// Number of internal faces (they come first).
+  int nInternalFaces() const { return nInternal_; }
+  /// Number of boundary faces.
+  int nBoundaryFaces() const { return nFaces() - nInternal_; }
+
+  /// Owner cell of every face.
+  const std::vector<int>& owner() const { return owner_; }
+  /// Neighbour cell of every internal face.
+  const std::vector<int>& neighbour() const { return neighbour_; }
+  /// Node indices of every face (ordered so that the right-hand normal is the area vector).
+  const std::vector<std::vector<int>>& faceNodes() const { return faceNodes_; }
+  /// Boundary patches in face order.
+  const std::vector<Patch>& patches() const { return patches_; }
+  /// Index of the patch named `name`, or -1.
+  int findPatch(const std::string& name) const;
+  /// Faces of each cell (indices into the face list).
+  const std::vector<std::vector<int>>& cellFaces() const { return cellFaces_; }
+
+  /// Mesh points [m].
+  const std::vector<Vec3>& points() const { return points_; }
+  /// Cell shapes as read.
+  const std::vector<CellShape>& cellShapes() const { return shapes_; }
+  /// Cell node indices as read (gmsh/VTK linear ordering).
+  const std::vector<std::vector<int>>& cellNodes() const { return cellNodes_; }
+  /// Zone index per cell.
+  const std::vector<int>& cellZones() const { return cellZones_; }
+  /// Zone names.
+  const std::vector<std::string>& zoneNames() const { return zoneNames_; }
+
+  /// Cell centroids [m].
+  const std::vector<Vec3>& cellCentres() const { return cellCentres_; }
+  /// Cell volumes [m^3].
+  const std::vector<double>& cellVolumes() const { return cellVolumes_; }
+  /// Face centroids [m].
+  const std::vector<Vec3>& faceCentres() const { return faceCentres_; }
+  /// Face area vectors [m^2].
+  const std::vector<Vec3>& faceAreas() const { return faceAreas_; }
+  /// Face area magnitudes [m^2].
+  const std::vector<double>& faceAreaMags() const { return faceAreaMags_; }
+  /// Linear interpolation weight of the owner value at every internal face (1 at boundaries).
+  const std::vector<double>& weights() const { return weights_; }
+  /// Owner-to-neighbour vector for internal faces, owner-to-face-centre for boundary faces [m].
+  const std::vector<Vec3>& delta() const { return delta_; }
+  /// Implicit Laplacian coefficient |S|^2 / (d . S) of every face (over-relaxed split) [m].
+  const std::vector<double>& deltaCoeffArea() const { return deltaCoeffArea_; }
+  /// Non-orthogonal correction vector k = S - d |S|^2/(d . S) of every face [m^2].
+  const std::vector<Vec3>& nonOrthCorrection() const { return nonOrthCorr_; }
+  /// Per-cell non-orthogonality (largest over its faces) [deg].
+  const std::vector<double>& cellNonOrthogonality() const { return cellNonOrth_; }
+  /// Per-cell skewness (largest over its faces) [-].
+  const std::vector<double>& cellSkewness() const { return cellSkew_; }
+  /// Quality summary.
+  const MeshQuality& quality() const { return quality_; }
+
+  /// Moves the points and recomputes all geometry; returns the volume swept by every face
+  /// between the old and new points [m^3] (positive along the area vector).
+  std::vector<double> movePoints(const std::vector<Vec3>& newPoints);
+
+private:
+  void buildTopology(const std::vector<std::vector<int>>& boundaryFaces, const std::vector<int>& boundaryPatch,
+                     const std::vector<std::string>& patchNames);
+  void computeGeometry();
+  void computeQuality();
+
+  std::vector<Vec3> points_;
+  std::vector<CellShape> shapes_;
+  std::vector<std::vector<int>> cellNodes_;
+  std::vector<int> cellZones_;
+  std::vector<std::string> zoneNames_;
+  std::vector<std::vector<int>> faceNodes_;
+  std::vector<int> owner_, neighbour_;
+  int nInternal_ = 0;
+  std::vector<Patch> patches_;
+  std::vector<std::vector<int>> cellFaces_;
+  std::vector<Vec3> cellCentres_, faceCentres_, faceAreas_, delta_, nonOrthCorr_;
+  std::vector<double> cellVolumes_, faceAreaMags_, weights_, deltaCoeffArea_, cellNonOrth_, cellSkew_;
+  MeshQuality quality_;
+};
+
+/// Local faces of a cell shape in gmsh node order, each oriented outward for a positive element.
+const std::vector<std::vector<int>>& shapeFaces(CellShape shape);
+
+} // namespace fsi::fluid::fv

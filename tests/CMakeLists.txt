@@ -1,0 +1,6 @@
+include(GoogleTest)
+add_subdirectory(common)
+add_subdirectory(structure)
+add_subdirectory(coupler)
+add_subdirectory(fluid)
+add_subdirectory(e2e)

@@ -1,0 +1,90 @@
+#include "common/Config.hpp"
+#include "common/Error.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+using fsi::common::Config;
+using fsi::common::Range;
+
+namespace {
+
+/// Runs `f` and returns the fsi::Error message it throws ("" when it does not throw).
+template <class F> std::string errorOf(F&& f) {
+  try {
+    f();
+  } catch (const fsi::Error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+} // namespace
+
+TEST(Config, TypedLookupsWithDefaults) {
+  const auto c = Config::fromString("[time]\ndt = 2e-5\nend = 1\n[coupling]\nscheme = \"weak\"\nmax = 4\n");
+  EXPECT_DOUBLE_EQ(c.real("time.dt", std::nullopt, Range::positive()), 2e-5);
+  EXPECT_DOUBLE_EQ(c.real("time.end", std::nullopt), 1.0); // an integer is accepted as a real
+  EXPECT_EQ(c.text("coupling.scheme", std::nullopt, {"weak", "strong"}), "weak");
+  EXPECT_EQ(c.integer("coupling.max", std::nullopt), 4);
+  EXPECT_DOUBLE_EQ(c.real("coupling.w", 0.01), 0.01);
+  EXPECT_NE(c.resolvedToml().find("w = 0.01"), std::string::npos);
+}
+
+TEST(Config, WrongTypeNamesFileKeyAndAccepted) {
+  const auto c = Config::fromString("[time]\ndt = \"fast\"\n", "/cases/x/case.toml");
+  const std::string e = errorOf([&] { c.real("time.dt", std::nullopt, Range::positive(), "s"); });
+  EXPECT_NE(e.find("/cases/x/case.toml"), std::string::npos) << e;
+  EXPECT_NE(e.find("[time] dt"), std::string::npos) << e;
+  EXPECT_NE(e.find("is a string"), std::string::npos) << e;
+  EXPECT_NE(e.find("> 0"), std::string::npos) << e;
+}
+
+TEST(Config, OutOfRangeAndUnknownChoice) {
+  const auto c = Config::fromString("[time]\ndt = -1e-5\n[coupling]\nscheme = \"tight\"\n");
+  const std::string e1 = errorOf([&] { c.real("time.dt", std::nullopt, Range::positive(), "s"); });
+  EXPECT_NE(e1.find("out of range"), std::string::npos) << e1;
+  const std::string e2 = errorOf([&] { c.text("coupling.scheme", "weak", {"weak", "strong"}); });
+  EXPECT_NE(e2.find("\"weak\", \"strong\""), std::string::npos) << e2;
+}
+
+TEST(Config, UnknownKeyListsAcceptedKeys) {
+  const auto c = Config::fromString("[time]\ndt = 1e-5\nedn = 1\n[bogus]\nx = 1\n");
+  c.real("time.dt", std::nullopt);
+  c.real("time.end", 1.0);
+  const std::string e = errorOf([&] { c.rejectUnknown({"time"}); });
+  EXPECT_NE(e.find("[time] edn"), std::string::npos) << e;
+  EXPECT_NE(e.find("dt, end"), std::string::npos) << e;
+  const std::string all = errorOf([&] { c.rejectUnknown(); });
+  EXPECT_FALSE(all.empty());
+  EXPECT_TRUE(errorOf([&] {
+                Config::fromString("[time]\ndt = 1\n").rejectUnknown({"fluid"});
+              }).empty());
+}
+
+TEST(Config, OverridesAndMissingFiles) {
+  const auto dir = std::filesystem::temp_directory_path() / "fsi_config_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream(dir / "case.toml") << "[time]\ndt = 1e-5\n[fluid]\nwaveform = \"none.csv\"\n";
+  }
+  const auto c = Config::load(dir / "case.toml", {"time.dt=2e-5", "coupling.scheme=strong"});
+  EXPECT_DOUBLE_EQ(c.real("time.dt", std::nullopt), 2e-5);
+  EXPECT_EQ(c.text("coupling.scheme", std::nullopt), "strong"); // bare word taken as a string
+  const std::string e = errorOf([&] { c.existingFile("fluid.waveform"); });
+  EXPECT_NE(e.find("no such file"), std::string::npos) << e;
+  EXPECT_NE(e.find("[fluid] waveform"), std::string::npos) << e;
+  EXPECT_NE(errorOf([&] { Config::load(dir / "missing.toml"); }).find("no such case file"), std::string::npos);
+  EXPECT_NE(errorOf([&] { Config::load(dir / "case.toml", {"dt"}); }).find("section.key=value"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Config, SyntaxErrorGivesLine) {
+  const auto dir = std::filesystem::temp_directory_path() / "fsi_config_syntax";
+  std::filesystem::create_directories(dir);
+  { std::ofstream(dir / "case.toml") << "[time]\ndt = = 3\n"; }
+  const std::string e = errorOf([&] { Config::load(dir / "case.toml"); });
+  EXPECT_NE(e.find("case.toml:2"), std::string::npos) << e;
+  std::filesystem::remove_all(dir);
+}

@@ -1,0 +1,163 @@
+#include "common/Config.hpp"
+#include "common/Error.hpp"
+#include "coupler/CouplingScheme.hpp"
+#include "coupler/LocalSolverLink.hpp"
+#include "fluid/FluidModel.hpp"
+#include "structure/StructureModel.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+using namespace fsi;
+
+namespace {
+
+constexpr double kInertia = 9.51e-9;       // SJM HP 27 leaflet [kg m^2]
+constexpr double kAddedInertia = 4.0e-8;   // lumped fluid's added inertia [kg m^2]
+const double kClosed = 24.0 * M_PI / 180.0, kOpen = 84.0 * M_PI / 180.0;
+
+/// A lumped bileaflet case with a ramped pressure waveform, written to a temporary folder.
+std::filesystem::path lumpedCase() {
+  const auto dir = std::filesystem::temp_directory_path() / "fsi_coupling_test";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "dp.csv") << "0,0\n0.01,300\n0.1,600\n";
+  return dir;
+}
+
+struct Trajectory {
+  std::vector<double> theta, omega, alpha;
+  std::vector<int> iterations;
+  double meanIterations() const {
+    double s = 0;
+    for (int i : iterations) s += i;
+    return s / static_cast<double>(iterations.size());
+  }
+};
+
+/// Runs `windows` windows of a case in-process (no DDS) and returns the left leaflet's trajectory.
+Trajectory runCase(const std::string& toml, int windows, double dt) {
+  const auto config = common::Config::fromString(toml, lumpedCase() / "case.toml");
+  auto structure = structure::makeStructureModel(config);
+  auto fluid = fluid::makeFluidModel(config, {});
+  coupler::LocalSolverLink link(*structure, *fluid);
+  auto scheme = coupler::makeCouplingScheme(config, link);
+  config.rejectUnknown({"structure", "fluid", "coupling"});
+  Trajectory t;
+  for (int w = 0; w < windows; ++w) {
+    const auto r = scheme->runWindow(static_cast<std::uint32_t>(w), w * dt, dt);
+    link.accept({static_cast<std::uint32_t>(w), 0, w * dt, dt, transport::Action::Accept});
+    t.theta.push_back(r.kinematics.at(0).theta);
+    t.omega.push_back(r.kinematics.at(0).omega);
+    t.alpha.push_back(r.kinematics.at(0).alpha);
+    t.iterations.push_back(r.iterations);
+  }
+  return t;
+}
+
+std::string lumped(const std::string& coupling, const std::string& extra = "") {
+  return std::string("[fluid]\nmodel = \"lumped\"\nwaveform = \"dp.csv\"\nadded_inertia = 4.0e-8") +
+         "\n[structure]\nmodel = \"bileaflet\"\n" + extra + "\n[coupling]\n" + coupling + "\n";
+}
+
+} // namespace
+
+TEST(CouplingScheme, PrescribedMomentGivesTheClosedFormWithStrongCoupling) {
+  const double M = 1e-4, dt = 1e-4; // opens in sqrt(2 I 60° / M) = 14.11 ms
+  const auto t = runCase("[fluid]\nmodel = \"prescribed\"\nmoment = 1e-4\n[coupling]\nscheme = \"strong\"\n", 200, dt);
+  for (std::size_t n = 0; n < t.theta.size(); ++n) {
+    const double time = (n + 1) * dt;
+    EXPECT_NEAR(t.theta[n], std::min(kClosed + M * time * time / (2 * kInertia), kOpen), 1e-10) << "window " << n;
+  }
+  EXPECT_EQ(t.omega.back(), 0.0); // resting on the open stop
+}
+
+TEST(CouplingScheme, PrescribedMomentArrivesOneWindowLateWithWeakCoupling) {
+  const double M = 1e-5, dt = 1e-4;
+  const auto t =
+      runCase("[fluid]\nmodel = \"prescribed\"\nmoment = 1e-5\n[coupling]\nscheme = \"weak\"\nw = 1.0\n", 60, dt);
+  EXPECT_NEAR(t.theta[0], kClosed, 1e-15); // no moment is known in the first window
+  // Exact motion under the delayed load (0, then a ramp over window 1, then M):
+  // θ = θ0 + M (t − 1.5 dt)² / 2I + M dt² / 24I; average-acceleration Newmark adds exactly
+  // (M/I) dt²/12 in the ramp window (it integrates a linear α as if constant-average) and is exact after.
+  for (std::size_t n = 2; n < t.theta.size(); ++n) {
+    const double time = (n + 1) * dt;
+    const double expected = kClosed + M * std::pow(time - 1.5 * dt, 2) / (2 * kInertia) +
+                            M * dt * dt / (24 * kInertia) + M * dt * dt / (12 * kInertia);
+    EXPECT_NEAR(t.theta[n], expected, 1e-12) << "window " << n;
+  }
+}
+
+TEST(CouplingScheme, StrongCouplingConvergesToOneTrajectoryWithEveryAcceleration) {
+  const int windows = 400;
+  const double dt = 2e-5;
+  const std::string tight = "rel_tolerance = 1e-10\nabs_tolerance_theta = 1e-13\nabs_tolerance_omega = 1e-10\n"
+                            "max_iterations = 200\n";
+  // A cautious constant factor (the safe value depends on the added-mass ratio, unknown a priori).
+  const auto constant = runCase(lumped("scheme = \"strong\"\nacceleration = \"constant\"\nrelaxation = 0.05\n" + tight), windows, dt);
+  const auto aitken = runCase(lumped("scheme = \"strong\"\nacceleration = \"aitken\"\n" + tight), windows, dt);
+  const auto iqn = runCase(lumped("scheme = \"strong\"\nacceleration = \"iqn-ils\"\n" + tight), windows, dt);
+  double dA = 0, dI = 0;
+  for (int n = 0; n < windows; ++n) {
+    dA = std::max(dA, std::abs(aitken.theta[n] - constant.theta[n]));
+    dI = std::max(dI, std::abs(iqn.theta[n] - constant.theta[n]));
+  }
+  EXPECT_LT(dA, 1e-9);
+  EXPECT_LT(dI, 1e-9);
+  EXPECT_GT(constant.theta.back(), kClosed + 0.01); // the leaflet moved
+  // Constant relaxation with w = 0.05 contracts by |1 - 0.05 (1 + I_a/I)| = 0.74 per iteration.
+  std::printf("mean iterations per window: constant %.2f, aitken %.2f, iqn-ils %.2f\n", constant.meanIterations(),
+              aitken.meanIterations(), iqn.meanIterations());
+  EXPECT_GT(constant.meanIterations(), 12.0);
+  EXPECT_LT(aitken.meanIterations(), 0.4 * constant.meanIterations());
+  EXPECT_LT(iqn.meanIterations(), 0.3 * constant.meanIterations());
+}
+
+TEST(CouplingScheme, ThePredictorDoesNotChangeTheConvergedResult) {
+  const std::string base = "scheme = \"strong\"\nacceleration = \"iqn-ils\"\nrel_tolerance = 1e-10\n"
+                           "abs_tolerance_theta = 1e-13\nabs_tolerance_omega = 1e-10\n";
+  const auto linear = runCase(lumped(base + "extrapolation = 1\n"), 300, 2e-5);
+  const auto none = runCase(lumped(base + "extrapolation = 0\n"), 300, 2e-5);
+  for (std::size_t n = 0; n < linear.theta.size(); ++n) EXPECT_NEAR(linear.theta[n], none.theta[n], 1e-10);
+  EXPECT_LE(linear.meanIterations(), none.meanIterations());
+}
+
+TEST(CouplingScheme, WeakCouplingStabilityMatchesTheAddedMassAnalysis) {
+  // Free leaflet (mid-way between the stops): the error of α evolves by the factor
+  // λ = 1 − w (1 + I_a / I) per window, so weak coupling is stable for w < 2 / (1 + I_a / I).
+  const double ratio = kAddedInertia / kInertia;
+  const double wCritical = 2.0 / (1.0 + ratio);
+  const std::string mid = "initial_deg = 54\n";
+  auto diverges = [&](double w) {
+    try {
+      runCase(lumped("scheme = \"weak\"\nw = " + std::to_string(w) + "\n", mid), 400, 2e-5);
+      return false;
+    } catch (const Error& e) {
+      EXPECT_NE(std::string(e.what()).find("coupling diverged"), std::string::npos) << e.what();
+      return true;
+    }
+  };
+  EXPECT_TRUE(diverges(1.0));
+  EXPECT_TRUE(diverges(1.15 * wCritical));
+  EXPECT_FALSE(diverges(0.85 * wCritical));
+  EXPECT_FALSE(diverges(0.01));
+  // The measured growth factor of the α oscillation with w = 1 is −I_a/I.
+  const auto t = [&] {
+    try {
+      return runCase(lumped("scheme = \"weak\"\nw = 1.0\nalpha_limit = 1e30\n", mid), 12, 2e-5);
+    } catch (const Error&) {
+      return Trajectory{};
+    }
+  }();
+  ASSERT_EQ(t.alpha.size(), 12u);
+  const double factor = (t.alpha[11] - t.alpha[10]) / (t.alpha[10] - t.alpha[9]);
+  EXPECT_NEAR(factor, -ratio, 0.02 * ratio);
+}
+
+TEST(CouplingScheme, MaxIterationsFailsOrGoesOnAsConfigured) {
+  const std::string slow = "scheme = \"strong\"\nacceleration = \"constant\"\nrelaxation = 0.05\nmax_iterations = 3\n";
+  EXPECT_THROW(runCase(lumped(slow), 5, 2e-5), Error);
+  const auto t = runCase(lumped(slow + "on_max_iterations = \"continue\"\n"), 5, 2e-5);
+  EXPECT_EQ(t.iterations.back(), 3);
+}

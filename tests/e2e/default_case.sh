@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# The default case of scripts/run, shortened: a lumped bileaflet opening with weak coupling
+# writes history.csv with the documented columns, the resolved configuration and the logs.
+source "$(dirname "$0")/lib.sh"
+out="$work/out"
+run "$FSI_SOURCE/cases/lumped_bileaflet" --out "$out" --set time.end=0.004 > "$work/run.txt" 2>&1 \
+  || { cat "$work/run.txt"; fail "default case failed"; }
+for f in history.csv events.csv case.resolved.toml coupler.log fluid.log structure.log; do
+  [ -f "$out/$f" ] || fail "missing $f"
+done
+head -1 "$out/history.csv" | grep -q "^time,window,iterations,residual,converged,theta_left,omega_left,alpha_left,moment_left,theta_right," \
+  || fail "history.csv columns: $(head -1 "$out/history.csv")"
+[ "$(($(wc -l < "$out/history.csv") - 1))" -eq 200 ] || fail "expected 200 windows"
+grep -q 'w = 0.01' "$out/case.resolved.toml" || fail "resolved configuration lacks the relaxation factor"
+$PY - "$out/history.csv" <<'PYEOF' || fail "the leaflets did not start to open symmetrically"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+last = rows[-1]
+assert float(last["theta_left"]) > float(rows[0]["theta_left"]), "no opening"
+assert last["theta_left"] == last["theta_right"], "asymmetric"
+assert float(last["pressure_drop"]) > 0
+PYEOF
+pass "default case: 200 windows, outputs complete"
+echo "$checks passed, 0 failed"

@@ -1,0 +1,165 @@
+#include "FvTestMeshes.hpp"
+
+#include "fluid/fv/GmshReader.hpp"
+
+#include <gmsh.h>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace fsi::fluid::fv::test {
+
+namespace {
+
+/// Groups the surfaces of the model into physical groups by the name `classify` gives their centre.
+template <class F>
+void namePatches(F classify) {
+  gmsh::vectorpair surfaces;
+  gmsh::model::getEntities(surfaces, 2);
+  std::map<std::string, std::vector<int>> groups;
+  for (const auto& [dim, tag] : surfaces) {
+    double x, y, z;
+    gmsh::model::occ::getCenterOfMass(dim, tag, x, y, z);
+    groups[classify(x, y, z)].push_back(tag);
+  }
+  for (const auto& [name, tags] : groups) {
+    const int pg = gmsh::model::addPhysicalGroup(2, tags);
+    gmsh::model::setPhysicalName(2, pg, name);
+  }
+  gmsh::vectorpair volumes;
+  gmsh::model::getEntities(volumes, 3);
+  std::vector<int> vt;
+  for (const auto& [d, t] : volumes) vt.push_back(t);
+  const int pv = gmsh::model::addPhysicalGroup(3, vt);
+  gmsh::model::setPhysicalName(3, pv, "fluid");
+}
+
+void writeMesh(const std::filesystem::path& file, double version) {
+  gmsh::option::setNumber("Mesh.MshFileVersion", version);
+  gmsh::option::setNumber("Mesh.Binary", 0);
+  gmsh::write(file.string());
+  gmsh::clear();
+}
+
+std::string boxName(double x, double y, double z, double lx, double ly, double lz) {
+  const double e = 1e-9;
+  if (std::abs(x) < e) return "left";
+  if (std::abs(x - lx) < e) return "right";
+  if (std::abs(y) < e) return "bottom";
+  if (std::abs(y - ly) < e) return "top";
+  if (std::abs(z) < e) return "back";
+  return "front";
+}
+
+} // namespace
+
+std::filesystem::path scratchDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("fsi_fv_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::filesystem::path makeBoxMesh(const std::filesystem::path& file, BoxCells cells, int nx, int ny, int nz,
+                                  double lx, double ly, double lz, double version) {
+  ensureGmshInitialized();
+  gmsh::clear();
+  gmsh::model::add("box");
+  if (cells == BoxCells::Tetrahedra) {
+    gmsh::model::occ::addBox(0, 0, 0, lx, ly, lz);
+    gmsh::model::occ::synchronize();
+    const double h = std::min({lx / nx, ly / ny, lz / nz});
+    gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+    gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  } else {
+    const int s = gmsh::model::occ::addRectangle(0, 0, 0, lx, ly);
+    gmsh::model::occ::synchronize();
+    gmsh::vectorpair curves;
+    gmsh::model::getBoundary({{2, s}}, curves, false, false, false);
+    for (const auto& [d, c] : curves) {
+      double x0, y0, z0, x1, y1, z1;
+      gmsh::model::getBoundingBox(1, std::abs(c), x0, y0, z0, x1, y1, z1);
+      gmsh::model::mesh::setTransfiniteCurve(std::abs(c), (x1 - x0 > y1 - y0 ? nx : ny) + 1);
+    }
+    gmsh::model::mesh::setTransfiniteSurface(s);
+    if (cells == BoxCells::Hexahedra) gmsh::model::mesh::setRecombine(2, s);
+    gmsh::vectorpair out;
+    gmsh::model::occ::extrude({{2, s}}, 0, 0, lz, out, {nz}, {}, true);
+    gmsh::model::occ::synchronize();
+  }
+  namePatches([&](double x, double y, double z) { return boxName(x, y, z, lx, ly, lz); });
+  gmsh::model::mesh::generate(3);
+  writeMesh(file, version);
+  return file;
+}
+
+std::filesystem::path makePipeMesh(const std::filesystem::path& file, double r, double l, double h, double version) {
+  ensureGmshInitialized();
+  gmsh::clear();
+  gmsh::model::add("pipe");
+  gmsh::model::occ::addCylinder(0, 0, 0, l, 0, 0, r);
+  gmsh::model::occ::synchronize();
+  gmsh::option::setNumber("Mesh.MeshSizeMin", h);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", h);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  namePatches([&](double x, double, double) {
+    if (std::abs(x) < 1e-9) return std::string("inlet");
+    if (std::abs(x - l) < 1e-9) return std::string("outlet");
+    return std::string("wall");
+  });
+  gmsh::model::mesh::generate(3);
+  writeMesh(file, version);
+  return file;
+}
+
+std::filesystem::path makeCylinderChannelMesh(const std::filesystem::path& file, double hFar, double hCyl,
+                                              double thickness) {
+  ensureGmshInitialized();
+  gmsh::clear();
+  gmsh::model::add("dfg");
+  const int rect = gmsh::model::occ::addRectangle(0, 0, 0, 2.2, 0.41);
+  const int disk = gmsh::model::occ::addDisk(0.2, 0.2, 0, 0.05, 0.05);
+  gmsh::vectorpair out;
+  std::vector<gmsh::vectorpair> outMap;
+  gmsh::model::occ::cut({{2, rect}}, {{2, disk}}, out, outMap);
+  gmsh::model::occ::synchronize();
+  // size field: hCyl on the cylinder growing to hFar
+  gmsh::vectorpair curves;
+  gmsh::model::getEntities(curves, 1);
+  std::vector<double> cyl;
+  for (const auto& [d, c] : curves) {
+    double x, y, z;
+    gmsh::model::occ::getCenterOfMass(1, c, x, y, z);
+    if (std::abs(x - 0.2) < 1e-6 && std::abs(y - 0.2) < 1e-6) cyl.push_back(c);
+  }
+  const int fd = gmsh::model::mesh::field::add("Distance");
+  gmsh::model::mesh::field::setNumbers(fd, "EdgesList", cyl);
+  gmsh::model::mesh::field::setNumber(fd, "NumPointsPerCurve", 200);
+  const int ft = gmsh::model::mesh::field::add("Threshold");
+  gmsh::model::mesh::field::setNumber(ft, "InField", fd);
+  gmsh::model::mesh::field::setNumber(ft, "SizeMin", hCyl);
+  gmsh::model::mesh::field::setNumber(ft, "SizeMax", hFar);
+  gmsh::model::mesh::field::setNumber(ft, "DistMin", 0.02);
+  gmsh::model::mesh::field::setNumber(ft, "DistMax", 0.3);
+  gmsh::model::mesh::field::setAsBackgroundMesh(ft);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::vectorpair ext;
+  gmsh::model::occ::extrude(out, 0, 0, thickness, ext, {1}, {}, true);
+  gmsh::model::occ::synchronize();
+  namePatches([&](double x, double y, double z) {
+    const double e = 1e-9;
+    if (std::abs(z) < e || std::abs(z - thickness) < e) return std::string("sides");
+    if (std::abs(x) < e) return std::string("inlet");
+    if (std::abs(x - 2.2) < e) return std::string("outlet");
+    if (std::abs(y) < e || std::abs(y - 0.41) < e) return std::string("walls");
+    return std::string("cylinder");
+  });
+  gmsh::model::mesh::generate(3);
+  writeMesh(file, 4.1);
+  return file;
+}
+
+} // namespace fsi::fluid::fv::test

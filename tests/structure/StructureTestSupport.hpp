@@ -1,0 +1,86 @@
+#pragma once
+/// \file StructureTestSupport.hpp
+/// Helpers shared by the structure tests: integrator choice and closed-form oscillator solutions.
+
+#include "common/Error.hpp"
+#include "structure/CvodeIntegrator.hpp"
+#include "structure/HingeSystem.hpp"
+#include "structure/NewmarkIntegrator.hpp"
+#include "structure/TimeIntegrator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+namespace fsi::structure::test {
+
+/// St. Jude Medical HP 27 mm leaflet inertia [kg m^2].
+inline constexpr double sjmInertia = 9.51e-9;
+/// Degrees to radians [rad/deg].
+inline constexpr double degree = 3.14159265358979323846 / 180.0;
+
+/// Which integrator a parametrised test uses.
+enum class Kind { Newmark, Cvode };
+
+/// Name of a kind, for test names.
+inline std::string kindName(Kind kind) { return kind == Kind::Newmark ? "Newmark" : "Cvode"; }
+
+/// Average-acceleration Newmark or CVODE BDF with the given relative tolerance.
+inline std::unique_ptr<TimeIntegrator> makeIntegrator(Kind kind, double rtol = 1e-8) {
+  if (kind == Kind::Newmark) return std::make_unique<NewmarkIntegrator>(0.25, 0.5);
+  CvodeOptions options;
+  options.relTol = rtol;
+  options.absTol = rtol * 1e-2;
+  return std::make_unique<CvodeIntegrator>(options);
+}
+
+/// Records a measured figure in the test report (--gtest_output=xml) and prints it.
+inline void report(const std::string& key, double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3e", value);
+  ::testing::Test::RecordProperty(key, text);
+  std::printf("  [measured] %s = %s\n", key.c_str(), text);
+}
+
+/// A body whose stops (±10 rad) are never reached.
+inline HingeBody freeBody(double inertia, double spring = 0.0, double damping = 0.0) {
+  HingeBody b;
+  b.name = "body";
+  b.inertia = inertia;
+  b.closedAngle = -10.0;
+  b.openAngle = 10.0;
+  b.spring = spring;
+  b.restAngle = 0.0;
+  b.damping = damping;
+  return b;
+}
+
+/// Closed-form solution of I θ'' + c θ' + k (θ − θ_rest) = a + b t, underdamped, from (θ0, ω0) at t = 0.
+struct Oscillator {
+  double inertia, spring, damping, rest, a, b, theta0, omega0;
+
+  /// Particular solution p(t) (offset from the rest angle) and its derivative.
+  double p(double t) const { return (a + b * t) / spring - damping * b / (spring * spring); }
+  double natural() const { return std::sqrt(spring / inertia); }
+  double sigma() const { return damping / (2.0 * inertia); }
+  double damped() const { return std::sqrt(natural() * natural() - sigma() * sigma()); }
+  double coefA() const { return theta0 - rest - p(0.0); }
+  double coefB() const { return (omega0 - b / spring + sigma() * coefA()) / damped(); }
+
+  /// θ(t) [rad].
+  double theta(double t) const {
+    const double wd = damped();
+    return rest + p(t) + std::exp(-sigma() * t) * (coefA() * std::cos(wd * t) + coefB() * std::sin(wd * t));
+  }
+  /// ω(t) [rad/s].
+  double omega(double t) const {
+    const double wd = damped(), s = sigma(), A = coefA(), B = coefB();
+    return b / spring +
+           std::exp(-s * t) * ((-s * A + wd * B) * std::cos(wd * t) + (-s * B - wd * A) * std::sin(wd * t));
+  }
+};
+
+} // namespace fsi::structure::test
