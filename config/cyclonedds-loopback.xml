@@ -17,6 +17,10 @@
         <Peer address="127.0.0.1"/>
       </Peers>
     </Discovery>
+    <Internal>
+      <!-- A process that fails publishes its status and exits: do not wait long for acks. -->
+      <WriterLingerDuration>200 ms</WriterLingerDuration>
+    </Internal>
     <Tracing>
       <Verbosity>warning</Verbosity>
       <OutputFile>stderr</OutputFile>

@@ -29,8 +29,9 @@ int couplerMain(int argc, char** argv) {
     common::logInfo("run finished: ", summary.windows, " windows, ", summary.iterations, " fluid solves, ",
                     summary.wallTime, " s wall");
   } catch (const std::exception& e) {
+    const auto reported = common::logFailure(e);
     link.reportFailure(e.what());
-    throw;
+    throw reported;
   }
   return 0;
 }

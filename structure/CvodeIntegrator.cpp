@@ -109,6 +109,27 @@ struct CvodeIntegrator::Impl {
     static_cast<Impl*>(data)->lastError = common::concat(module, "/", function, ": ", msg);
   }
 
+  /// CVODE cannot see a root of a function that starts at zero and turns negative at once, so a
+  /// free body lying exactly on a stop that does not clearly leave it is put on the stop here:
+  /// when its velocity points into the stop, or the net moment does not push it away and it
+  /// would be back on the stop within a negligible time (zero velocity, or 2|ω|/|α| below
+  /// max(1e-9 h, 1000 ε t)). Impact law applied at t with the returning velocity.
+  BodyState settleAtStop(std::size_t i, const BodyState& s, double t, double h) const {
+    HingeSystem& sys = *system;
+    for (StopSide side : {StopSide::Closed, StopSide::Open}) {
+      if (s.theta != sys.stopAngle(i, side)) continue;
+      const double away = side == StopSide::Closed ? 1.0 : -1.0;
+      const double w = away * s.omega; // > 0: leaving the stop
+      if (w < 0.0) return sys.impact(i, side, t, s.omega);
+      if (sys.pushedAway(i, side, t)) return s;
+      const double a = std::abs(sys.acceleration(i, t, s.theta, s.omega));
+      const double negligible =
+          std::max(1e-9 * h, 1e3 * std::numeric_limits<double>::epsilon() * std::max(std::abs(t), h));
+      if (w == 0.0 || 2.0 * w <= a * negligible) return sys.impact(i, side, t, -s.omega);
+    }
+    return s;
+  }
+
   void create() {
     release();
     const std::size_t n = system->size();
@@ -179,6 +200,8 @@ void CvodeIntegrator::step(std::vector<BodyState>& x, double& t, double dt) {
   for (int events = 0;; ++events) {
     FSI_CHECK(events < maxEventsPerStep, "more than ", maxEventsPerStep, " stop events within one step from t = ", t,
               " s");
+    for (std::size_t i = 0; i < n; ++i)
+      if (s[i].stop == StopSide::None) s[i] = m.settleAtStop(i, s[i], tc, tEnd - tc);
     // Next release of a held body: CVODE stops there.
     double target = tEnd;
     bool anyFree = false;

@@ -32,6 +32,7 @@ class CvodeIntegrator final : public TimeIntegrator {
 public:
   /// Creates the integrator; throws fsi::Error on tolerances that are not > 0 or maxSteps < 1.
   explicit CvodeIntegrator(const CvodeOptions& options = {});
+  /// Frees the CVODE memory.
   ~CvodeIntegrator() override;
   CvodeIntegrator(const CvodeIntegrator&) = delete;
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
@@ -39,8 +40,11 @@ public:
   /// The settings in use.
   const CvodeOptions& options() const;
 
+  /// Borrows the system and allocates CVODE for its bodies (see TimeIntegrator::init()).
   void init(HingeSystem& system) override;
+  /// Integrates from t to t + dt [s] through the stop events (see TimeIntegrator::step()).
   void step(std::vector<BodyState>& x, double& t, double dt) override;
+  /// "cvode(bdf|adams, rtol=…, atol=…)".
   std::string name() const override;
 
 private:

@@ -21,22 +21,31 @@ namespace fsi::structure {
 class HingedValveModel final : public StructureModel {
 public:
   /// Takes the bodies, their initial angles [rad] and angular velocities [rad/s] (one per body)
-  /// and the integrator. Throws fsi::Error on invalid parameters or initial states.
+  /// and the integrator. A body starting on a stop with ω = 0 starts held; α is 0 until the first
+  /// advance(). Throws fsi::Error on invalid parameters or initial states.
   HingedValveModel(std::vector<HingeBody> bodies, const std::vector<double>& initialAngles,
                    const std::vector<double>& initialOmegas, std::unique_ptr<TimeIntegrator> integrator);
   HingedValveModel(const HingedValveModel&) = delete;
   HingedValveModel& operator=(const HingedValveModel&) = delete;
 
+  /// Names of the bodies, in the order of every vector argument and result.
   const std::vector<std::string>& bodyNames() const override { return names_; }
+  /// Moment of inertia of each body about its hinge axis [kg m^2].
   std::vector<double> inertias() const override;
+  /// Current state of every body.
   std::vector<BodyState> state() const override { return current_; }
+  /// Remembers the current state and time as the start of a window.
   void saveState() override;
+  /// Returns to the last saved state and time, discarding the events of the last advance();
+  /// fsi::Error when nothing was saved.
   void restoreState() override;
   /// Advances from t to t + dt [s] under the end moments [N m]. The first advance may start at
   /// any t; later ones must start at the model's current time (the end of the last advance, or
   /// the saved time after restoreState()), otherwise fsi::Error.
   void advance(double t, double dt, const std::vector<double>& moments) override;
+  /// Accepts the last advance(): its end moments start the next window, its events are kept.
   void accept() override;
+  /// Accepted stop events not yet taken, oldest first.
   std::vector<StopEvent> takeEvents() override;
 
   /// Parameters of every body.

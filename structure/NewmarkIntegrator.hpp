@@ -30,8 +30,11 @@ public:
   /// Newmark γ [-].
   double gamma() const { return gamma_; }
 
+  /// Borrows the system (see TimeIntegrator::init()).
   void init(HingeSystem& system) override;
+  /// One Newmark step per body from t to t + dt [s], through its stop events (see TimeIntegrator::step()).
   void step(std::vector<BodyState>& x, double& t, double dt) override;
+  /// "newmark(beta=…, gamma=…)".
   std::string name() const override;
 
 private:

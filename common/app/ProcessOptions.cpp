@@ -56,10 +56,17 @@ ProcessOptions parseProcessOptions(int argc, char** argv, const std::string& pro
   return o;
 }
 
+ReportedError logFailure(const std::exception& error) {
+  logError(error.what());
+  return ReportedError(error.what());
+}
+
 int runMain(const std::string& program, int (*body)(int, char**), int argc, char** argv) {
   setLogName(program);
   try {
     return body(argc, argv);
+  } catch (const ReportedError&) {
+    return 1;
   } catch (const std::exception& e) {
     logError(e.what());
     return 1;

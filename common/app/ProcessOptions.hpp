@@ -2,6 +2,7 @@
 /// \file ProcessOptions.hpp
 /// Command-line options shared by fsi-fluid, fsi-structure and fsi-coupler.
 
+#include "common/Error.hpp"
 #include "common/transport/PeerMonitor.hpp"
 
 #include <filesystem>
@@ -25,6 +26,16 @@ ProcessOptions parseProcessOptions(int argc, char** argv, const std::string& pro
 
 /// Resolves a case argument: a folder means <folder>/case.toml.
 std::filesystem::path caseFileOf(const std::filesystem::path& arg);
+
+/// An error that has already been logged and reported to the other processes.
+class ReportedError : public fsi::Error {
+public:
+  /// Wraps the message of the original error.
+  explicit ReportedError(const std::string& message) : Error(message) {}
+};
+
+/// Logs `error`, so that the reason is in the log before any clean-up, and returns it as a ReportedError.
+ReportedError logFailure(const std::exception& error);
 
 /// Runs `body` as the process's main: sets the log name, logs any exception with its reason
 /// and returns a non-zero exit code for it.

@@ -4,6 +4,7 @@
 /// commands of its run, solves, answers, and reports failures to the other processes.
 
 #include "common/Log.hpp"
+#include "common/app/ProcessOptions.hpp"
 #include "common/transport/PeerMonitor.hpp"
 
 #include <functional>
@@ -50,10 +51,11 @@ void serveCommands(transport::Role self, const std::string& runId, const transpo
       monitor.report(State::Running, cmd.header.window, cmd.header.iteration);
     }
   } catch (const std::exception& e) {
+    const auto reported = logFailure(e);
     monitor.report(State::Failed, 0, 0, e.what());
     // Give the failure report time to reach the others before the participant goes away.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    throw;
+    throw reported;
   }
 }
 

@@ -394,7 +394,7 @@ std::vector<ProbeValue> FvSolver::sample(const std::vector<Vec3>& points, const 
 }
 
 FvSolver::State FvSolver::saveState() const {
-  return State{u_, uOld_, p_, phi_, phiOld_, time_, dtOld_, steps_};
+  return State{u_, uOld_, ub_, p_, pb_, phi_, phiOld_, gradP_, time_, dtOld_, steps_};
 }
 
 void FvSolver::restoreState(const State& s) {
@@ -406,9 +406,9 @@ void FvSolver::restoreState(const State& s) {
   time_ = s.time;
   dtOld_ = s.dtOld;
   steps_ = s.steps;
-  updateBoundaryVelocity(time_);
-  updateBoundaryPressure(time_);
-  gradP_ = gradient_(p_, pb_);
+  ub_ = s.ub;
+  pb_ = s.pb;
+  gradP_ = s.gradP;
 }
 
 } // namespace fsi::fluid::fv

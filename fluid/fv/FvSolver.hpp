@@ -46,8 +46,9 @@ public:
 
   /// Complete time-level state (for repeating a coupling window).
   struct State {
-    VectorField u, uOld;
-    Eigen::VectorXd p, phi, phiOld;
+    VectorField u, uOld, ub;
+    Eigen::VectorXd p, pb, phi, phiOld;
+    GradField gradP;
     double time = 0.0, dtOld = 0.0;
     long steps = 0;
   };

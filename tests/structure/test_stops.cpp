@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <random>
 #include <vector>
 
 namespace fsi::structure::test {
@@ -196,6 +197,52 @@ TEST_P(Stops, RestitutionRebounds) {
   EXPECT_EQ(end.stop, StopSide::Open);
   EXPECT_EQ(end.theta, body.openAngle);
   EXPECT_EQ(end.omega, 0.0);
+}
+
+// Pseudo-random moments switching sign every 0.2 s on two leaflets (with rebounds, a spring or a
+// damper): θ stays within the stops, ω never points into the stop the body lies on, held bodies
+// report ω = α = 0, and repeating each window gives the same state bit for bit.
+TEST_P(Stops, RandomMomentsKeepTheInvariants) {
+  for (unsigned seed = 0; seed < 4; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    HingeBody body = leaflet(seed == 0 ? 0.0 : 0.3 * seed);
+    body.spring = seed == 2 ? 1e-5 : 0.0;
+    body.restAngle = 50.0 * degree;
+    body.damping = seed == 3 ? 1e-7 : 0.0;
+    HingedValveModel model({body, body}, {body.closedAngle, 60.0 * degree}, {0.0, 3.0}, makeIntegrator(GetParam()));
+    const double dt = 2e-3;
+    int events = 0;
+    for (int k = 0; k < 300; ++k) {
+      const double m = (k % 100 < 50 ? 1.0 : -1.0) * 1e-5 * (0.5 + 0.5 * u(rng)) + 2e-6 * u(rng);
+      model.saveState();
+      model.advance(k * dt, dt, {m, -m});
+      const auto first = model.state();
+      model.restoreState();
+      model.advance(k * dt, dt, {m, -m});
+      const auto again = model.state();
+      for (std::size_t i = 0; i < 2; ++i) {
+        const BodyState& st = first[i];
+        ASSERT_EQ(st.theta, again[i].theta) << "seed " << seed << " window " << k;
+        ASSERT_EQ(st.omega, again[i].omega) << "seed " << seed << " window " << k;
+        ASSERT_GE(st.theta, body.closedAngle) << "seed " << seed << " window " << k;
+        ASSERT_LE(st.theta, body.openAngle) << "seed " << seed << " window " << k;
+        if (st.theta == body.closedAngle) {
+          ASSERT_GE(st.omega, 0.0) << "seed " << seed << " window " << k;
+        }
+        if (st.theta == body.openAngle) {
+          ASSERT_LE(st.omega, 0.0) << "seed " << seed << " window " << k;
+        }
+        if (st.stop != StopSide::None) {
+          ASSERT_EQ(st.omega, 0.0);
+          ASSERT_EQ(st.alpha, 0.0);
+        }
+      }
+      model.accept();
+      events += static_cast<int>(model.takeEvents().size());
+    }
+    EXPECT_GE(events, 4) << "seed " << seed; // both leaflets open and close at least once
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Integrators, Stops, ::testing::Values(Kind::Newmark, Kind::Cvode),

@@ -2,6 +2,7 @@
 add_executable(test_fluid_fv
   FvTestMeshes.cpp
   MeshTest.cpp
+  ModelTest.cpp
   CavityTest.cpp
   PoiseuilleTest.cpp
   CylinderTest.cpp

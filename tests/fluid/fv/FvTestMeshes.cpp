@@ -35,6 +35,18 @@ void namePatches(F classify) {
   gmsh::model::setPhysicalName(3, pv, "fluid");
 }
 
+/// Fresh model with the mesh-size options at their defaults (options outlive gmsh::clear()).
+void newModel(const std::string& name) {
+  ensureGmshInitialized();
+  gmsh::clear();
+  gmsh::option::setNumber("Mesh.MeshSizeMin", 0.0);
+  gmsh::option::setNumber("Mesh.MeshSizeMax", 1e22);
+  gmsh::option::setNumber("Mesh.MeshSizeFromPoints", 1);
+  gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+  gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 1);
+  gmsh::model::add(name);
+}
+
 void writeMesh(const std::filesystem::path& file, double version) {
   gmsh::option::setNumber("Mesh.MshFileVersion", version);
   gmsh::option::setNumber("Mesh.Binary", 0);
@@ -63,9 +75,7 @@ std::filesystem::path scratchDir(const std::string& name) {
 
 std::filesystem::path makeBoxMesh(const std::filesystem::path& file, BoxCells cells, int nx, int ny, int nz,
                                   double lx, double ly, double lz, double version) {
-  ensureGmshInitialized();
-  gmsh::clear();
-  gmsh::model::add("box");
+  newModel("box");
   if (cells == BoxCells::Tetrahedra) {
     gmsh::model::occ::addBox(0, 0, 0, lx, ly, lz);
     gmsh::model::occ::synchronize();
@@ -95,9 +105,7 @@ std::filesystem::path makeBoxMesh(const std::filesystem::path& file, BoxCells ce
 }
 
 std::filesystem::path makePipeMesh(const std::filesystem::path& file, double r, double l, double h, double version) {
-  ensureGmshInitialized();
-  gmsh::clear();
-  gmsh::model::add("pipe");
+  newModel("pipe");
   gmsh::model::occ::addCylinder(0, 0, 0, l, 0, 0, r);
   gmsh::model::occ::synchronize();
   gmsh::option::setNumber("Mesh.MeshSizeMin", h);
@@ -115,9 +123,7 @@ std::filesystem::path makePipeMesh(const std::filesystem::path& file, double r, 
 
 std::filesystem::path makeCylinderChannelMesh(const std::filesystem::path& file, double hFar, double hCyl,
                                               double thickness) {
-  ensureGmshInitialized();
-  gmsh::clear();
-  gmsh::model::add("dfg");
+  newModel("dfg");
   const int rect = gmsh::model::occ::addRectangle(0, 0, 0, 2.2, 0.41);
   const int disk = gmsh::model::occ::addDisk(0.2, 0.2, 0, 0.05, 0.05);
   gmsh::vectorpair out;

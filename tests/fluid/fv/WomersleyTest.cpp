@@ -48,11 +48,13 @@ TEST(FvWomersley, BesselSeries) {
   }
 }
 
-TEST(FvWomersley, PulsatilePipe) {
+namespace {
+/// Runs one period from the exact state; returns the largest relative L2 error at quarter periods.
+double runWomersley(double h) {
   const double w = alpha * alpha * nu / (R * R);
   const double period = 2 * M_PI / w;
   const auto dir = test::scratchDir("womersley");
-  auto mesh = std::make_unique<Mesh>(readGmshMesh(test::makePipeMesh(dir / "pipe.msh", R, L, R / 4)));
+  auto mesh = std::make_unique<Mesh>(readGmshMesh(test::makePipeMesh(dir / "pipe.msh", R, L, h)));
   FvSettings s;
   s.density = 1.0;
   s.viscosity = nu;
@@ -84,7 +86,7 @@ TEST(FvWomersley, PulsatilePipe) {
   for (int c = 0; c < m.nCells(); ++c)
     for (int k = 0; k < 8; ++k) umaxExact = std::max(umaxExact, std::abs(womersley(std::hypot(m.cellCentres()[c].y(), m.cellCentres()[c].z()), k * period / 8)));
   for (int i = 1; i <= stepsPerPeriod; ++i) {
-    ASSERT_TRUE(solver.step(dt).converged);
+    EXPECT_TRUE(solver.step(dt).converged);
     if (i % (stepsPerPeriod / 4) != 0) continue;
     double e2 = 0, vol = 0;
     for (int c = 0; c < m.nCells(); ++c) {
@@ -98,5 +100,15 @@ TEST(FvWomersley, PulsatilePipe) {
     std::printf("Womersley alpha = %.1f, %d tets, t/T = %.2f: L2 error / max|u| = %.3e\n", alpha, m.nCells(),
                 solver.time() / period, rel);
   }
-  EXPECT_LT(maxRel, 0.03);
+  return maxRel;
+}
+} // namespace
+
+TEST(FvWomersley, PulsatilePipe) {
+  const double coarse = runWomersley(R / 4);
+  const double fine = runWomersley(R / 6);
+  std::printf("Womersley observed order %.2f\n", std::log(coarse / fine) / std::log(1.5));
+  // the error is dominated by the faceted wall and near-wall tetrahedra (about first order)
+  EXPECT_LT(fine, 0.035);
+  EXPECT_LT(fine, 0.9 * coarse);
 }

@@ -1,0 +1,27 @@
+// DFG 2D-1 channel (2.2 m x 0.41 m, cylinder D = 0.1 m at (0.2, 0.2)), one prism layer 0.01 m thick.
+SetFactory("OpenCASCADE");
+Rectangle(1) = {0, 0, 0, 2.2, 0.41};
+Disk(2) = {0.2, 0.2, 0, 0.05, 0.05};
+BooleanDifference(3) = { Surface{1}; Delete; }{ Surface{2}; Delete; };
+Field[1] = Distance;
+e = 1e-6;
+Field[1].EdgesList = {Curve In BoundingBox{0.15 - e, 0.15 - e, -e, 0.25 + e, 0.25 + e, e}};
+Field[1].NumPointsPerCurve = 200;
+Field[2] = Threshold;
+Field[2].InField = 1;
+Field[2].SizeMin = 0.004;
+Field[2].SizeMax = 0.02;
+Field[2].DistMin = 0.02;
+Field[2].DistMax = 0.3;
+Background Field = 2;
+Mesh.MeshSizeExtendFromBoundary = 0;
+Mesh.MeshSizeFromPoints = 0;
+out[] = Extrude {0, 0, 0.01} { Surface{3}; Layers{1}; Recombine; };
+Physical Surface("inlet") = Surface In BoundingBox{-e, -e, -e, e, 0.41 + e, 0.01 + e};
+Physical Surface("outlet") = Surface In BoundingBox{2.2 - e, -e, -e, 2.2 + e, 0.41 + e, 0.01 + e};
+Physical Surface("walls") = Surface In BoundingBox{-e, -e, -e, 2.2 + e, e, 0.01 + e};
+Physical Surface("walls") += Surface In BoundingBox{-e, 0.41 - e, -e, 2.2 + e, 0.41 + e, 0.01 + e};
+Physical Surface("cylinder") = Surface In BoundingBox{0.15 - e, 0.15 - e, -e, 0.25 + e, 0.25 + e, 0.01 + e};
+Physical Surface("sides") = Surface In BoundingBox{-e, -e, -e, 2.2 + e, 0.41 + e, e};
+Physical Surface("sides") += Surface In BoundingBox{-e, -e, 0.01 - e, 2.2 + e, 0.41 + e, 0.01 + e};
+Physical Volume("fluid") = {out[1]};
