@@ -46,9 +46,22 @@ Loads DdsSolverLink::solveFluid(const Step& step, const std::vector<BodyKinemati
   return receive(*loads_, *monitor_, [&](const Loads& l) { return l.header.sameStep(c.header); });
 }
 
+std::pair<Kinematics, Loads> DdsSolverLink::solveStructureThenFluid(const Step& step,
+                                                                    const std::vector<BodyLoads>& loads) {
+  Command s = command(step, transport::Role::Structure, step.action);
+  s.loads = loads;
+  Command f = command(step, transport::Role::Fluid, step.action);
+  f.kinematicsFromStructure = true;
+  commands_->write(s);
+  commands_->write(f);
+  auto k = receive(*kinematics_, *monitor_, [&](const Kinematics& x) { return x.header.sameStep(s.header); });
+  auto l = receive(*loads_, *monitor_, [&](const Loads& x) { return x.header.sameStep(f.header); });
+  return {std::move(k), std::move(l)};
+}
+
 void DdsSolverLink::accept(const Step& step) {
-  commands_->write(command(step, transport::Role::Structure, Action::Accept));
-  commands_->write(command(step, transport::Role::Fluid, Action::Accept));
+  // The solvers take the next window's Advance (or Stop) as the acceptance of this one:
+  // no message is needed here, which saves two samples per window.
   monitor_->report(State::Running, step.window, step.iteration);
 }
 

@@ -6,6 +6,7 @@
 #include "common/transport/Messages.hpp"
 
 #include <cstdint>
+#include <utility>
 
 namespace fsi::coupler {
 
@@ -26,6 +27,14 @@ public:
   virtual transport::Kinematics solveStructure(const Step& step, const std::vector<transport::BodyLoads>& loads) = 0;
   /// Fluid solve with the bodies at `kinematics` at t + dt; returns the loads at t + dt.
   virtual transport::Loads solveFluid(const Step& step, const std::vector<transport::BodyKinematics>& kinematics) = 0;
+  /// Structure solve under `loads`, then fluid solve with the structure's kinematics unchanged.
+  /// A link may overlap the two (the fluid reading the structure's answer directly).
+  virtual std::pair<transport::Kinematics, transport::Loads> solveStructureThenFluid(
+      const Step& step, const std::vector<transport::BodyLoads>& loads) {
+    auto k = solveStructure(step, loads);
+    auto l = solveFluid(step, k.bodies);
+    return {std::move(k), std::move(l)};
+  }
   /// Both solvers accept the window of `step`.
   virtual void accept(const Step& step) = 0;
   /// Both solvers end the run.

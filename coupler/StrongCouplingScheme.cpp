@@ -37,11 +37,10 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
   acceleration_->newWindow();
   const auto predicted = predictLoads();
   Step step{window, 0, t, dt, transport::Action::Advance};
-  auto structure = link_.solveStructure(step, predicted);
+  auto [structure, loads] = link_.solveStructureThenFluid(step, predicted);
   checkDivergence(structure.bodies, settings_.alphaLimit, window, t);
   const Eigen::VectorXd scale = scalesOf(structure.bodies);
   auto x = structure.bodies;
-  auto loads = link_.solveFluid(step, x);
   Eigen::VectorXd previousMoments = momentsOf(blend(predicted, loads.bodies, 0.0));
 
   WindowResult result;

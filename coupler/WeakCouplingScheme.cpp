@@ -7,9 +7,8 @@ namespace fsi::coupler {
 
 WindowResult WeakCouplingScheme::runWindow(std::uint32_t window, double t, double dt) {
   const Step step{window, 0, t, dt, transport::Action::Advance};
-  const auto kinematics = link_.solveStructure(step, relaxed_);
+  const auto [kinematics, loads] = link_.solveStructureThenFluid(step, relaxed_);
   checkDivergence(kinematics.bodies, settings_.alphaLimit, window, t);
-  const auto loads = link_.solveFluid(step, kinematics.bodies);
 
   WindowResult result;
   result.kinematics = kinematics.bodies;

@@ -8,6 +8,7 @@
 #include "common/transport/PeerMonitor.hpp"
 
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace fsi::common {
@@ -19,33 +20,53 @@ template <class Output> struct SolverCallbacks {
   std::function<void()> stop;                              ///< run ended: finish outputs
 };
 
-/// Serves commands addressed to `self` until Stop. Any exception is published as a Failed
-/// status (so the others stop) and rethrown.
+/// Serves commands addressed to `self` until Stop. A window is accepted by an explicit Accept,
+/// or implicitly by the Advance of a later window or by Stop (so the coupler need not send an
+/// Accept per window). Any exception is published as a Failed status (so the others stop) and rethrown.
+/// The fluid (`self` = Fluid) also reads the structure's kinematics, for commands whose input
+/// comes straight from the structure (one hop less per window).
 template <class Output>
 void serveCommands(transport::Role self, const std::string& runId, const transport::HeartbeatSettings& hb,
                    const char* outputTopic, const SolverCallbacks<Output>& callbacks) {
   using namespace transport;
   Participant participant(runId);
-  PeerMonitor monitor(participant, self, {Role::Coupler}, hb);
+  const Role other = self == Role::Fluid ? Role::Structure : Role::Fluid;
+  PeerMonitor monitor(participant, self, {Role::Coupler, other}, hb);
   Reader<Command> commands(participant, topics::command);
   Writer<Output> output(participant, outputTopic);
+  std::optional<Reader<Kinematics>> structureOutput;
+  if (self == Role::Fluid) structureOutput.emplace(participant, topics::kinematics);
   try {
     monitor.report(State::Ready);
+    std::optional<Command> unaccepted; // last window solved and not accepted yet
+    auto acceptPending = [&] {
+      if (unaccepted) callbacks.accept(*unaccepted);
+      unaccepted.reset();
+    };
     for (;;) {
-      const Command cmd = receive(commands, monitor, [&](const Command& c) {
+      Command cmd = receive(commands, monitor, [&](const Command& c) {
         return c.target == self && c.header.runId == runId;
       });
+      if (cmd.kinematicsFromStructure) {
+        FSI_CHECK(structureOutput.has_value(), processName(self), ": a command asks for the structure's kinematics");
+        cmd.kinematics = receive(*structureOutput, monitor, [&](const Kinematics& k) {
+                           return k.header.sameStep(cmd.header);
+                         }).bodies;
+      }
       if (cmd.action == Action::Stop) {
+        acceptPending();
         callbacks.stop();
         monitor.report(State::Finished, cmd.header.window, cmd.header.iteration);
         logInfo("stopped by the coupler at window ", cmd.header.window);
         return;
       }
       if (cmd.action == Action::Accept) {
-        callbacks.accept(cmd);
+        if (unaccepted && unaccepted->header.window == cmd.header.window) acceptPending();
         continue;
       }
+      if (cmd.action == Action::Advance) acceptPending();
       Output out = callbacks.solve(cmd);
+      unaccepted = cmd;
       out.header = cmd.header;
       output.write(out);
       monitor.report(State::Running, cmd.header.window, cmd.header.iteration);

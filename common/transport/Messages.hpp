@@ -60,6 +60,7 @@ struct Command {
   double dt = 0.0;                             ///< window length [s]
   std::vector<BodyKinematics> kinematics;      ///< input of the fluid
   std::vector<BodyLoads> loads;                ///< input of the structure
+  bool kinematicsFromStructure = false;        ///< fluid: input is the structure's Kinematics of this header
 };
 
 /// Structure output at the end of the window.

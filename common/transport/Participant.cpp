@@ -117,6 +117,7 @@ template <> struct Traits<Command> {
     c.dt = m.dt;
     fillSeq(c.kinematics, s.k, m.kinematics);
     fillSeq(c.loads, s.l, m.loads);
+    c.kinematics_from_structure = m.kinematicsFromStructure;
     return c;
   }
   static Command fromC(const C& c) {
@@ -128,6 +129,7 @@ template <> struct Traits<Command> {
     m.dt = c.dt;
     m.kinematics = readSeq<BodyKinematics>(c.kinematics);
     m.loads = readSeq<BodyLoads>(c.loads);
+    m.kinematicsFromStructure = c.kinematics_from_structure;
     return m;
   }
 };

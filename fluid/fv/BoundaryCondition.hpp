@@ -6,6 +6,7 @@
 
 #include "common/TimeTable.hpp"
 
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -35,6 +36,9 @@ struct PatchCondition {
   Vec3 across = Vec3::UnitY();                      ///< across-channel direction (ParabolicChannel)
   double pressure = 0.0;                            ///< static pressure of a pressure patch [Pa]
   std::shared_ptr<const common::TimeTable> pressureTable; ///< pressure vs time [s -> Pa] (replaces pressure)
+  double pressureAmplitude = 0.0;                   ///< harmonic part: + amplitude cos(omega t + phase) [Pa]
+  double angularFrequency = 0.0;                    ///< omega of the harmonic part [rad/s]
+  double phase = 0.0;                               ///< phase of the harmonic part [rad]
 
   /// True when velocity is imposed (wall, velocity inlet).
   bool fixesVelocity() const { return type == PatchType::Wall || type == PatchType::VelocityInlet; }
@@ -43,7 +47,11 @@ struct PatchCondition {
   /// Inlet speed at time t [m/s].
   double speedAt(double t) const { return speedTable ? (*speedTable)(t) : speed; }
   /// Patch pressure at time t [Pa].
-  double pressureAt(double t) const { return pressureTable ? (*pressureTable)(t) : pressure; }
+  double pressureAt(double t) const {
+    return pressureTable ? (*pressureTable)(t)
+                         : pressure + (pressureAmplitude != 0.0 ? pressureAmplitude * std::cos(angularFrequency * t + phase)
+                                                                : 0.0);
+  }
   /// Imposed velocity on a face with centre `x` and outward unit normal `n` at time t [m/s].
   Vec3 velocity(const Vec3& x, const Vec3& n, double t) const;
 };

@@ -54,6 +54,11 @@ PatchCondition readPatch(const Config& c, const std::string& base) {
           c.existingFile(base + ".pressure_table"), c.boolean(base + ".table_periodic", false)));
     } else {
       bc.pressure = c.real(base + ".pressure", 0.0, {}, "Pa");
+      bc.pressureAmplitude = c.real(base + ".pressure_amplitude", 0.0, {}, "Pa");
+      if (bc.pressureAmplitude != 0.0) {
+        bc.angularFrequency = c.real(base + ".angular_frequency", std::nullopt, Range::positive(), "rad/s");
+        bc.phase = c.real(base + ".phase", 0.0, {}, "rad");
+      }
     }
   } else if (type == "symmetry") {
     bc.type = PatchType::Symmetry;

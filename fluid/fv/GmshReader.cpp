@@ -132,12 +132,19 @@ Mesh readGmshMesh(const std::filesystem::path& file) {
   FSI_CHECK(std::filesystem::is_regular_file(file), "mesh file ", file.string(), " does not exist");
   ensureGmshInitialized();
   gmsh::clear();
+  const bool geometry = file.extension() == ".geo";
   try {
     gmsh::open(file.string());
+    if (geometry) {
+      // A geometry script: generate the 3-D mesh in memory (as `gmsh -3`), nothing is written.
+      gmsh::model::mesh::generate(3);
+    }
   } catch (const std::exception& e) {
-    FSI_CHECK(false, "cannot read mesh file ", file.string(), ": ", e.what());
+    gmsh::clear();
+    FSI_CHECK(false, "cannot ", geometry ? "mesh geometry file " : "read mesh file ", file.string(), ": ", e.what());
   } catch (...) {
-    FSI_CHECK(false, "cannot read mesh file ", file.string());
+    gmsh::clear();
+    FSI_CHECK(false, "cannot ", geometry ? "mesh geometry file " : "read mesh file ", file.string());
   }
   try {
     Mesh mesh = meshFromGmshModel();

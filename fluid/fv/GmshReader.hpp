@@ -15,7 +15,8 @@ void ensureGmshInitialized();
 /// groups when there are any) become cells, 2-D physical groups become patches named after them.
 Mesh meshFromGmshModel();
 
-/// Reads a gmsh .msh file (format 2.2 or 4.1) into a new gmsh model and converts it.
+/// Reads a gmsh .msh file (format 2.2 or 4.1) into a new gmsh model and converts it; a .geo
+/// geometry script is opened and meshed in 3-D in memory first (as `gmsh -3 file.geo`).
 /// Throws fsi::Error when the file is missing, unreadable or has no usable cells/patches.
 Mesh readGmshMesh(const std::filesystem::path& file);
 

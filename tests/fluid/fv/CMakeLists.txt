@@ -11,3 +11,24 @@ add_executable(test_fluid_fv
 target_include_directories(test_fluid_fv PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(test_fluid_fv PRIVATE fsi_fv ${GMSH_LIBRARY} GTest::gtest_main)
 gtest_discover_tests(test_fluid_fv DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The case folders cases/fv_* run stand-alone through fsi-fluid (meshed from their .geo at start-up),
+# shortened where the checked figure allows it; each checks a figure of the case README.
+set(FV_CASE_RUNNER ${CMAKE_CURRENT_SOURCE_DIR}/run_case.sh)
+set(FV_FLUID $<TARGET_FILE:fsi-fluid>)
+function(fv_case_test name case end)
+  add_test(NAME FvCase.${name}
+           COMMAND ${FV_CASE_RUNNER} ${FV_FLUID} ${PROJECT_SOURCE_DIR}/cases/${case}/case.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/case-output/${case} ${end} ${ARGN})
+  set_tests_properties(FvCase.${name} PROPERTIES TIMEOUT 120 LABELS fv)
+endfunction()
+# Re 100 cavity to steady state (960 steps, about 1 s): centre u, README -0.2075 (Ghia -0.20581)
+fv_case_test(Cavity fv_cavity 12.0 "probes.csv|centre_ux|-0.2075|0.002" "probes.csv|vortex_ux|0.0039|0.002")
+# DFG 2D-1, 3 s of 10 (steady by then): c_D 5.568, delta p 0.1164 Pa
+fv_case_test(Dfg2D1 fv_dfg2d1 3.0 "forces.csv|2*(cylinder_Fpx+cylinder_Fvx)/(0.04*0.1*0.01)|5.568|0.02"
+             "probes.csv|front_p-back_p|0.1164|0.001")
+# Poiseuille, 60 steps: axis u 1.016, pressure drop 3.25 Pa
+fv_case_test(Poiseuille fv_poiseuille 12.0 "probes.csv|axis_ux|1.016|0.005" "flow.csv|inlet_pmean-outlet_pmean|3.25|0.03")
+# Womersley, two periods from rest: peak axis velocity of the second period 0.1257 m/s
+fv_case_test(Womersley fv_womersley 34.906585039886591 "probes.csv|max(axis_ux)@17.4532925|0.1257|0.002"
+             "probes.csv|max(half_radius_ux)@17.4532925|0.0973|0.002")
