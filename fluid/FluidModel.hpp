@@ -22,6 +22,15 @@ struct FluidResult {
   double pressureDrop = 0.0;               ///< transvalvular pressure difference [Pa]
 };
 
+/// The coupling message carrying `result`.
+inline transport::Loads loadsMessage(const FluidResult& result) {
+  transport::Loads l;
+  l.bodies = result.loads;
+  l.flowRate = result.flowRate;
+  l.pressureDrop = result.pressureDrop;
+  return l;
+}
+
 /// A fluid model that can repeat a window from a saved state.
 class FluidModel {
 public:

@@ -41,12 +41,7 @@ int fluidMain(int argc, char** argv) {
   callbacks.solve = [&](const transport::Command& cmd) {
     if (cmd.action == transport::Action::Advance) model->saveState();
     else model->restoreState();
-    const auto result = model->advance(cmd.t, cmd.dt, cmd.kinematics);
-    transport::Loads out;
-    out.bodies = result.loads;
-    out.flowRate = result.flowRate;
-    out.pressureDrop = result.pressureDrop;
-    return out;
+    return fluid::loadsMessage(model->advance(cmd.t, cmd.dt, cmd.kinematics));
   };
   callbacks.accept = [&](const transport::Command& cmd) { model->accept(cmd.t + cmd.dt); };
   callbacks.stop = [&] { model->finish(); };

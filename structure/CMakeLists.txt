@@ -5,6 +5,7 @@ add_library(fsi_structure STATIC
   HingeSystem.cpp
   NewmarkIntegrator.cpp
   StructureFactory.cpp
+  StructureMessages.cpp
   StructureModel.cpp)
 target_include_directories(fsi_structure PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(fsi_structure PUBLIC fsi_common PRIVATE SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared)

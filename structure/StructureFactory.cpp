@@ -81,18 +81,17 @@ HingeBody toBody(const std::string& name, const BodyKeys& k) {
 }
 
 std::unique_ptr<TimeIntegrator> makeIntegrator(const Config& config, const std::string& which) {
-  if (which == "newmark") {
-    const double gamma = config.real("structure.gamma", 0.5, Range::closed(0.5, 1.0), "");
-    const double beta = config.real("structure.beta", (gamma + 0.5) * (gamma + 0.5) / 4.0,
-                                    Range::closed(0.5 * gamma, 1.0), "");
-    return std::make_unique<NewmarkIntegrator>(beta, gamma);
-  }
+  // Both integrators' keys are read whatever the choice, so switching `integrator` alone is valid.
+  const double gamma = config.real("structure.gamma", 0.5, Range::closed(0.5, 1.0), "");
+  const double beta = config.real("structure.beta", (gamma + 0.5) * (gamma + 0.5) / 4.0,
+                                  Range::closed(0.5 * gamma, 1.0), "");
   CvodeOptions options;
   options.method = config.text("structure.method", "bdf", {"bdf", "adams"}) == "bdf" ? CvodeMethod::Bdf
                                                                                       : CvodeMethod::Adams;
   options.relTol = config.real("structure.rtol", 1e-8, Range{0.0, 1e-2, true, false}, "");
   options.absTol = config.real("structure.atol", 1e-10, Range::positive(), "rad, rad/s");
   options.maxSteps = config.integer("structure.max_steps", 100000, Range{1.0, 1e9, false, false});
+  if (which == "newmark") return std::make_unique<NewmarkIntegrator>(beta, gamma);
   return std::make_unique<CvodeIntegrator>(options);
 }
 

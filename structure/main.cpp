@@ -6,41 +6,13 @@
 #include "common/app/ProcessOptions.hpp"
 #include "common/app/RunOutput.hpp"
 #include "common/app/SolverSession.hpp"
-#include "structure/StructureModel.hpp"
+#include "structure/StructureMessages.hpp"
 
 #include <cmath>
 
 using namespace fsi;
 
 namespace {
-
-/// Moments in the model's body order, from loads named by body.
-std::vector<double> momentsInOrder(const structure::StructureModel& model, const std::vector<transport::BodyLoads>& loads) {
-  const auto& names = model.bodyNames();
-  std::vector<double> m(names.size(), 0.0);
-  if (loads.empty()) return m; // first window of a run: no load known yet
-  FSI_CHECK(loads.size() == names.size(), "fsi-structure: received loads for ", loads.size(), " bodies, the model has ",
-            names.size());
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    bool found = false;
-    for (const auto& l : loads)
-      if (l.body == names[i]) {
-        m[i] = l.moment();
-        found = true;
-      }
-    FSI_CHECK(found, "fsi-structure: no load received for body \"", names[i], "\"");
-  }
-  return m;
-}
-
-transport::Kinematics kinematicsOf(const structure::StructureModel& model) {
-  transport::Kinematics k;
-  const auto state = model.state();
-  for (std::size_t i = 0; i < state.size(); ++i)
-    k.bodies.push_back({model.bodyNames()[i], state[i].theta, state[i].omega, state[i].alpha,
-                        state[i].stop != structure::StopSide::None});
-  return k;
-}
 
 int structureMain(int argc, char** argv) {
   const auto options = common::parseProcessOptions(argc, argv, "fsi-structure", false);
@@ -57,8 +29,8 @@ int structureMain(int argc, char** argv) {
   callbacks.solve = [&](const transport::Command& cmd) {
     if (cmd.action == transport::Action::Advance) model->saveState();
     else model->restoreState();
-    model->advance(cmd.t, cmd.dt, momentsInOrder(*model, cmd.loads));
-    return kinematicsOf(*model);
+    model->advance(cmd.t, cmd.dt, structure::momentsFromLoads(*model, cmd.loads));
+    return structure::kinematicsMessage(*model);
   };
   callbacks.accept = [&](const transport::Command&) {
     model->accept();

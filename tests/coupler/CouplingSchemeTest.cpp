@@ -9,6 +9,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <unistd.h>
 
 using namespace fsi;
 
@@ -20,7 +21,7 @@ const double kClosed = 24.0 * M_PI / 180.0, kOpen = 84.0 * M_PI / 180.0;
 
 /// A lumped bileaflet case with a ramped pressure waveform, written to a temporary folder.
 std::filesystem::path lumpedCase() {
-  const auto dir = std::filesystem::temp_directory_path() / "fsi_coupling_test";
+  const auto dir = std::filesystem::temp_directory_path() / ("fsi_coupling_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "dp.csv") << "0,0\n0.01,300\n0.1,600\n";
   return dir;

@@ -134,8 +134,8 @@ TEST(Factory, InvalidValuesNameTheKey) {
   }
 }
 
-// Keys that are not read (friction is not modelled; beta belongs to newmark) are left to
-// Config::rejectUnknown(), which names them.
+// Keys that are not read (friction is not modelled) are left to Config::rejectUnknown(), which
+// names them. Both integrators' keys are always read, so switching `integrator` alone is valid.
 TEST(Factory, UnreadKeysAreReportedAsUnknown) {
   const Config friction = Config::fromString("[structure]\nfriction = 1e-6\n");
   makeStructureModel(friction);
@@ -147,7 +147,7 @@ TEST(Factory, UnreadKeysAreReportedAsUnknown) {
   }
   const Config beta = Config::fromString("[structure]\nintegrator = \"cvode\"\nbeta = 0.25\n");
   makeStructureModel(beta);
-  EXPECT_THROW(beta.rejectUnknown({"structure"}), fsi::Error);
+  EXPECT_NO_THROW(beta.rejectUnknown({"structure"}));
   const Config fine = Config::fromString("[structure]\nintegrator = \"cvode\"\nrtol = 1e-9\n[structure.left]\n"
                                          "inertia = 1e-8\n");
   makeStructureModel(fine);
