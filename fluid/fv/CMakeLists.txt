@@ -1,5 +1,6 @@
 # fsi_fv: cell-centred finite-volume incompressible flow solver (fluid model "fv").
 add_library(fsi_fv STATIC
+  Amg.cpp
   BoundaryCondition.cpp
   FvFluidModel.cpp
   FvMatrix.cpp

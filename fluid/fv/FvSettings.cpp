@@ -86,7 +86,7 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   s.nonOrthCorrectors = static_cast<int>(c.integer("fluid.non_orthogonal_correctors", 1, Range::closed(0, 10)));
   s.momentumTolerance = c.real("fluid.momentum_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
   s.momentumMaxIterations = static_cast<int>(c.integer("fluid.momentum_max_iterations", 200, Range::closed(1, 1e6)));
-  s.pressureSolver = c.text("fluid.pressure_solver", "auto", {"auto", "cholmod", "pcg"});
+  s.pressureSolver = c.text("fluid.pressure_solver", "auto", {"auto", "cholmod", "pcg", "amg"});
   s.cholmodMaxCells = static_cast<int>(c.integer("fluid.cholmod_max_cells", 150000, Range::closed(0, 1e9)));
   s.pressureTolerance = c.real("fluid.pressure_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
   s.pressureMaxIterations = static_cast<int>(c.integer("fluid.pressure_max_iterations", 1000, Range::closed(1, 1e6)));

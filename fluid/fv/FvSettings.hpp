@@ -51,7 +51,7 @@ struct FvSettings {
   int nonOrthCorrectors = 1;               ///< extra pressure solves for the non-orthogonal correction
   double momentumTolerance = 1e-8;         ///< BiCGSTAB relative tolerance
   int momentumMaxIterations = 200;         ///< BiCGSTAB iteration limit
-  std::string pressureSolver = "auto";     ///< "cholmod", "pcg" or "auto" (cholmod below cholmodMaxCells)
+  std::string pressureSolver = "auto";     ///< "cholmod", "pcg", "amg" or "auto" (cholmod up to cholmodMaxCells, else amg)
   int cholmodMaxCells = 150000;            ///< auto: largest mesh factorised directly
   double pressureTolerance = 1e-8;         ///< PCG relative tolerance
   int pressureMaxIterations = 1000;        ///< PCG iteration limit

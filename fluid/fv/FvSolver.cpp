@@ -43,10 +43,12 @@ FvSolver::FvSolver(std::unique_ptr<Mesh> mesh, FvSettings settings)
   volOld_ = m.cellVolumes();
   volOldOld_ = m.cellVolumes();
 
-  PressureSolver::Kind kind = PressureSolver::Kind::Pcg;
+  PressureSolver::Kind kind = PressureSolver::Kind::Amg;
   if (settings_.pressureSolver == "cholmod" ||
       (settings_.pressureSolver == "auto" && n <= settings_.cholmodMaxCells))
     kind = PressureSolver::Kind::Cholmod;
+  else if (settings_.pressureSolver == "pcg")
+    kind = PressureSolver::Kind::Pcg;
   pressureSolver_ =
       std::make_unique<PressureSolver>(kind, settings_.pressureTolerance, settings_.pressureMaxIterations);
   buildPressureMatrix();

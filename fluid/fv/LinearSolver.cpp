@@ -1,6 +1,8 @@
 #include "fluid/fv/LinearSolver.hpp"
 
 #include "common/Error.hpp"
+#include "common/Log.hpp"
+#include "fluid/fv/Amg.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -41,6 +43,7 @@ struct PressureSolver::Impl {
   Eigen::ConjugateGradient<SparseMatrixRM, Eigen::Lower | Eigen::Upper,
                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
       pcg;
+  std::unique_ptr<AmgPreconditioner> amg;
   SparseMatrixRM matrix;
   std::size_t bytes = 0;
 };
@@ -58,6 +61,12 @@ void PressureSolver::setMatrix(const SparseMatrixRM& a) {
     FSI_CHECK(impl_->cholmod.info() == Eigen::Success,
               "pressure matrix factorisation failed (matrix not positive definite?)");
     impl_->bytes = static_cast<std::size_t>(impl_->cholmod.cholmod().memory_inuse);
+  } else if (kind_ == Kind::Amg) {
+    impl_->amg.reset();
+    impl_->amg = std::make_unique<AmgPreconditioner>(impl_->matrix);
+    impl_->bytes = impl_->amg->memoryBytes();
+    common::logInfo("fv: pressure AMG, ", impl_->amg->levels(), " levels, operator complexity ",
+                    impl_->amg->operatorComplexity(), ", ", impl_->bytes / 1048576.0, " MiB");
   } else {
     impl_->pcg.setTolerance(tolerance_);
     impl_->pcg.setMaxIterations(maxIterations_);
@@ -78,6 +87,11 @@ SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) 
     x = impl_->cholmod.solve(b);
     st.converged = impl_->cholmod.info() == Eigen::Success;
     st.finalResidual = relResidual(impl_->matrix, b, x);
+  } else if (kind_ == Kind::Amg) {
+    const CgResult r = amgCg(impl_->matrix, *impl_->amg, b, x, tolerance_, maxIterations_);
+    st.iterations = r.iterations;
+    st.finalResidual = r.finalResidual;
+    st.converged = r.converged;
   } else {
     Eigen::VectorXd guess = x;
     x = impl_->pcg.solveWithGuess(b, guess);

@@ -1,6 +1,7 @@
 #pragma once
 /// \file LinearSolver.hpp
-/// Linear solvers: BiCGSTAB for momentum, CHOLMOD or incomplete-Cholesky CG for pressure.
+/// Linear solvers: BiCGSTAB for momentum; CHOLMOD, incomplete-Cholesky CG or AMG-preconditioned CG
+/// for pressure.
 
 #include "fluid/fv/FvMatrix.hpp"
 
@@ -25,8 +26,8 @@ SolveStatus solveBiCGStab(const SparseMatrixRM& a, const Eigen::VectorXd& b, Eig
 class PressureSolver {
 public:
   /// Method of the solve.
-  enum class Kind { Cholmod, Pcg };
-  /// Creates a solver of the given kind; `tolerance` and `maxIterations` apply to PCG.
+  enum class Kind { Cholmod, Pcg, Amg };
+  /// Creates a solver of the given kind; `tolerance` and `maxIterations` apply to PCG and AMG-CG.
   PressureSolver(Kind kind, double tolerance, int maxIterations);
   ~PressureSolver();
   PressureSolver(const PressureSolver&) = delete;

@@ -1,0 +1,311 @@
+#include "fluid/fv/Amg.hpp"
+
+#include "common/Error.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace fsi::fluid::fv {
+
+namespace {
+
+constexpr int coarsestSize = 1500;  // direct solve below this many unknowns
+constexpr int maxLevels = 20;
+constexpr double chebyshevRatio = 20.0; // smoothing interval [lambdaMax / ratio, lambdaMax]
+
+Eigen::VectorXd inverseDiagonal(const SparseMatrixRM& a) {
+  Eigen::VectorXd d(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* v = a.valuePtr();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < static_cast<int>(a.rows()); ++i) {
+    double di = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (inner[k] == i) di = v[k];
+    FSI_CHECK(di > 0.0, "AMG: non-positive diagonal entry in row ", i);
+    d[i] = 1.0 / di;
+  }
+  return d;
+}
+
+/// Largest eigenvalue of D^-1 A by power iteration (slightly enlarged: used as an upper bound).
+double estimateLambdaMax(const SparseMatrixRM& a, const Eigen::VectorXd& invDiag) {
+  const int n = static_cast<int>(a.rows());
+  Eigen::VectorXd x(n), y(n);
+  for (int i = 0; i < n; ++i) x[i] = 1.0 + 0.37 * std::sin(1.3 * i + 0.1); // deterministic, rich in modes
+  x.normalize();
+  double lambda = 1.0;
+  for (int it = 0; it < 12; ++it) {
+    multiply(a, x, y);
+    y.array() *= invDiag.array();
+    lambda = y.norm();
+    if (lambda == 0.0) return 1.0;
+    x = y / lambda;
+  }
+  return 1.1 * lambda;
+}
+
+/// Greedy aggregation of strongly connected unknowns; returns the aggregate of every row.
+std::vector<int> aggregate(const SparseMatrixRM& a, double theta, int& nAggregates) {
+  const int n = static_cast<int>(a.rows());
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* v = a.valuePtr();
+  std::vector<double> diag(n);
+  for (int i = 0; i < n; ++i)
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (inner[k] == i) diag[i] = std::abs(v[k]);
+  auto strong = [&](int i, int k) {
+    const int j = inner[k];
+    return j != i && std::abs(v[k]) >= theta * std::sqrt(diag[i] * diag[j]);
+  };
+  std::vector<int> agg(n, -1);
+  int na = 0;
+  // 1: roots whose strong neighbourhood is still free
+  for (int i = 0; i < n; ++i) {
+    if (agg[i] != -1) continue;
+    bool free = true, any = false;
+    for (int k = outer[i]; k < outer[i + 1] && free; ++k)
+      if (strong(i, k)) {
+        any = true;
+        if (agg[inner[k]] != -1) free = false;
+      }
+    if (!free) continue;
+    if (!any) { // isolated: its own aggregate
+      agg[i] = na++;
+      continue;
+    }
+    agg[i] = na;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (strong(i, k)) agg[inner[k]] = na;
+    ++na;
+  }
+  // 2: the rest joins the most strongly connected aggregate from pass 1
+  const std::vector<int> first = agg;
+  for (int i = 0; i < n; ++i) {
+    if (first[i] != -1) continue;
+    double best = -1.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (strong(i, k) && first[inner[k]] != -1 && std::abs(v[k]) > best) {
+        best = std::abs(v[k]);
+        agg[i] = first[inner[k]];
+      }
+  }
+  // 3: anything left forms new aggregates with its free strong neighbours
+  for (int i = 0; i < n; ++i) {
+    if (agg[i] != -1) continue;
+    agg[i] = na;
+    for (int k = outer[i]; k < outer[i + 1]; ++k)
+      if (strong(i, k) && agg[inner[k]] == -1) agg[inner[k]] = na;
+    ++na;
+  }
+  nAggregates = na;
+  return agg;
+}
+
+} // namespace
+
+void multiply(const SparseMatrixRM& a, const Eigen::VectorXd& x, Eigen::VectorXd& y) {
+  const int n = static_cast<int>(a.rows());
+  if (y.size() != n) y.resize(n);
+  const int* outer = a.outerIndexPtr();
+  const int* inner = a.innerIndexPtr();
+  const double* v = a.valuePtr();
+  const double* xp = x.data();
+  double* yp = y.data();
+#pragma omp parallel for schedule(static) if (n > 20000)
+  for (int i = 0; i < n; ++i) {
+    double s = 0.0;
+    for (int k = outer[i]; k < outer[i + 1]; ++k) s += v[k] * xp[inner[k]];
+    yp[i] = s;
+  }
+}
+
+AmgPreconditioner::AmgPreconditioner(const SparseMatrixRM& a) : fine_(&a) {
+  FSI_CHECK(a.rows() == a.cols() && a.isCompressed(), "AMG: square compressed matrix expected");
+  levels_.emplace_back();
+  double theta = 0.08;
+  for (;;) {
+    const std::size_t l = levels_.size() - 1;
+    const SparseMatrixRM& al = matrix(l);
+    const int n = static_cast<int>(al.rows());
+    Level& lev = levels_[l];
+    lev.x.setZero(n);
+    lev.b.setZero(n);
+    lev.t.setZero(n);
+    lev.u.setZero(n);
+    if (n <= coarsestSize || static_cast<int>(levels_.size()) >= maxLevels) break;
+    lev.invDiag = inverseDiagonal(al);
+    lev.lambdaMax = estimateLambdaMax(al, lev.invDiag);
+    int nc = 0;
+    const std::vector<int> agg = aggregate(al, theta, nc);
+    if (nc >= n * 0.9) break; // aggregation stalls: solve this level directly
+    // tentative prolongation, smoothed by one damped Jacobi step: P = (I - w D^-1 A) P0
+    SparseMatrixRM p0(n, nc);
+    p0.reserve(Eigen::VectorXi::Constant(n, 1));
+    for (int i = 0; i < n; ++i) p0.insert(i, agg[i]) = 1.0;
+    p0.makeCompressed();
+    const double w = 4.0 / (3.0 * lev.lambdaMax);
+    SparseMatrixRM da = lev.invDiag.asDiagonal() * al;
+    SparseMatrixRM p = p0 - w * SparseMatrixRM(da * p0);
+    p.prune(0.0);
+    Level next;
+    next.p = std::move(p);
+    next.r = next.p.transpose();
+    SparseMatrixRM ap = al * next.p;
+    next.a = next.r * ap;
+    next.a.prune(1e-14, 1.0);
+    next.a.makeCompressed();
+    next.p.makeCompressed();
+    next.r.makeCompressed();
+    levels_.push_back(std::move(next));
+    theta *= 0.5;
+  }
+  Eigen::SparseMatrix<double> coarse = matrix(levels_.size() - 1);
+  coarse_.compute(coarse);
+  FSI_CHECK(coarse_.info() == Eigen::Success, "AMG: coarsest-level factorisation failed");
+}
+
+AmgPreconditioner::~AmgPreconditioner() = default;
+
+double AmgPreconditioner::operatorComplexity() const {
+  double nnz = 0.0;
+  for (std::size_t l = 0; l < levels_.size(); ++l) nnz += static_cast<double>(matrix(l).nonZeros());
+  return nnz / static_cast<double>(fine_->nonZeros());
+}
+
+std::size_t AmgPreconditioner::memoryBytes() const {
+  std::size_t bytes = 0;
+  for (const auto& l : levels_) {
+    for (const SparseMatrixRM* m : {&l.a, &l.p, &l.r})
+      bytes += static_cast<std::size_t>(m->nonZeros()) * 12 + static_cast<std::size_t>(m->rows() + 1) * 4;
+    bytes += static_cast<std::size_t>(l.x.size() * 4 + l.invDiag.size()) * 8;
+  }
+  return bytes;
+}
+
+void AmgPreconditioner::smooth(std::size_t level, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+                               bool zeroGuess) const {
+  // Chebyshev polynomial of degree 2 in D^-1 A on [lambdaMax / ratio, lambdaMax]
+  const Level& lev = levels_[level];
+  const SparseMatrixRM& a = matrix(level);
+  const int n = static_cast<int>(a.rows());
+  const double upper = lev.lambdaMax, lower = upper / chebyshevRatio;
+  const double theta = 0.5 * (upper + lower), delta = 0.5 * (upper - lower);
+  const double sigma = theta / delta;
+  double rho = 1.0 / sigma;
+  Eigen::VectorXd& d = lev.u;
+  Eigen::VectorXd& r = lev.t;
+  const double* id = lev.invDiag.data();
+  if (zeroGuess) {
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      d[i] = id[i] * b[i] / theta;
+      x[i] = d[i];
+    }
+  } else {
+    multiply(a, x, r);
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      d[i] = id[i] * (b[i] - r[i]) / theta;
+      x[i] += d[i];
+    }
+  }
+  // second term
+  const double rhoNew = 1.0 / (2.0 * sigma - rho);
+  multiply(a, x, r);
+  const double c1 = rhoNew * rho, c2 = 2.0 * rhoNew / delta;
+#pragma omp parallel for schedule(static) if (n > 20000)
+  for (int i = 0; i < n; ++i) {
+    d[i] = c1 * d[i] + c2 * id[i] * (b[i] - r[i]);
+    x[i] += d[i];
+  }
+  rho = rhoNew;
+}
+
+void AmgPreconditioner::cycle(std::size_t level) const {
+  const Level& lev = levels_[level];
+  if (level + 1 == levels_.size()) {
+    lev.x = coarse_.solve(lev.b);
+    return;
+  }
+  const SparseMatrixRM& a = matrix(level);
+  const int n = static_cast<int>(a.rows());
+  smooth(level, lev.b, lev.x, true);
+  multiply(a, lev.x, lev.t);
+#pragma omp parallel for schedule(static) if (n > 20000)
+  for (int i = 0; i < n; ++i) lev.t[i] = lev.b[i] - lev.t[i];
+  const Level& next = levels_[level + 1];
+  multiply(next.r, lev.t, next.b);
+  cycle(level + 1);
+  multiply(next.p, next.x, lev.t);
+#pragma omp parallel for schedule(static) if (n > 20000)
+  for (int i = 0; i < n; ++i) lev.x[i] += lev.t[i];
+  smooth(level, lev.b, lev.x, false);
+}
+
+void AmgPreconditioner::apply(const Eigen::VectorXd& r, Eigen::VectorXd& z) const {
+  if (levels_.size() == 1) {
+    z = coarse_.solve(r);
+    return;
+  }
+  levels_[0].b = r;
+  cycle(0);
+  z = levels_[0].x;
+}
+
+CgResult amgCg(const SparseMatrixRM& a, const AmgPreconditioner& m, const Eigen::VectorXd& b, Eigen::VectorXd& x,
+               double tolerance, int maxIterations) {
+  const int n = static_cast<int>(a.rows());
+  CgResult res;
+  const double nb = b.norm();
+  if (nb == 0.0) {
+    x.setZero();
+    res.converged = true;
+    return res;
+  }
+  Eigen::VectorXd r(n), z(n), p(n), q(n);
+  multiply(a, x, q);
+  r = b - q;
+  double rr = r.squaredNorm();
+  res.finalResidual = std::sqrt(rr) / nb;
+  if (res.finalResidual <= tolerance) {
+    res.converged = true;
+    return res;
+  }
+  m.apply(r, z);
+  p = z;
+  double rz = r.dot(z);
+  for (int it = 1; it <= maxIterations; ++it) {
+    multiply(a, p, q);
+    double pq = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : pq) if (n > 20000)
+    for (int i = 0; i < n; ++i) pq += p[i] * q[i];
+    const double alpha = rz / pq;
+    rr = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      x[i] += alpha * p[i];
+      r[i] -= alpha * q[i];
+      rr += r[i] * r[i];
+    }
+    res.iterations = it;
+    res.finalResidual = std::sqrt(rr) / nb;
+    if (res.finalResidual <= tolerance) {
+      res.converged = true;
+      return res;
+    }
+    m.apply(r, z);
+    double rzNew = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : rzNew) if (n > 20000)
+    for (int i = 0; i < n; ++i) rzNew += r[i] * z[i];
+    const double beta = rzNew / rz;
+    rz = rzNew;
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
+  }
+  return res;
+}
+
+} // namespace fsi::fluid::fv
