@@ -13,14 +13,9 @@ using namespace fsi;
 namespace {
 
 int couplerMain(int argc, char** argv) {
-  const auto options = common::parseProcessOptions(argc, argv, "fsi-coupler", false);
-  const auto config = common::Config::load(options.caseFile, options.overrides);
-  const auto run = common::readRunSettings(config, options.outputDir);
+  const auto [options, config, run] = common::loadProcessCase(argc, argv, "fsi-coupler", false);
   coupler::readCouplingSettings(config);
-  auto sections = common::runSections;
-  sections.push_back("coupling");
-  config.rejectUnknown(sections);
-  std::filesystem::create_directories(run.outputDir);
+  config.rejectUnknown(common::runSectionsAnd("coupling"));
 
   coupler::DdsSolverLink link(options.runId, options.heartbeat);
   try {

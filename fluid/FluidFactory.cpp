@@ -3,9 +3,7 @@
 #include "fluid/FluidModel.hpp"
 #include "fluid/LumpedFluidModel.hpp"
 #include "fluid/PrescribedFluidModel.hpp"
-#if FSI_HAVE_FV
 #include "fluid/fv/FvFluidModel.hpp"
-#endif
 
 namespace fsi::fluid {
 
@@ -38,11 +36,7 @@ std::unique_ptr<FluidModel> makeFluidModel(const common::Config& config, const s
   if (model == "prescribed")
     return std::make_unique<PrescribedFluidModel>(config.real("fluid.moment", std::nullopt, {}, "N m"));
   if (model == "lumped") return makeLumped(config);
-#if FSI_HAVE_FV
   return makeFvFluidModel(config, outputDir);
-#else
-  throw Error(common::concat(config.where("fluid.model"), " = \"fv\": this build has no finite-volume solver"));
-#endif
 }
 
 } // namespace fsi::fluid

@@ -15,14 +15,9 @@ using namespace fsi;
 namespace {
 
 int structureMain(int argc, char** argv) {
-  const auto options = common::parseProcessOptions(argc, argv, "fsi-structure", false);
-  const auto config = common::Config::load(options.caseFile, options.overrides);
-  const auto run = common::readRunSettings(config, options.outputDir);
+  const auto [options, config, run] = common::loadProcessCase(argc, argv, "fsi-structure", false);
   auto model = structure::makeStructureModel(config);
-  auto sections = common::runSections;
-  sections.push_back("structure");
-  config.rejectUnknown(sections);
-  std::filesystem::create_directories(run.outputDir);
+  config.rejectUnknown(common::runSectionsAnd("structure"));
   common::CsvWriter events(run.outputDir / "events.csv", {"time", "body", "stop", "event", "impact_velocity"});
 
   common::SolverCallbacks<transport::Kinematics> callbacks;

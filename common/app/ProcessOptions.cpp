@@ -56,6 +56,14 @@ ProcessOptions parseProcessOptions(int argc, char** argv, const std::string& pro
   return o;
 }
 
+ProcessCase loadProcessCase(int argc, char** argv, const std::string& program, bool allowStandalone) {
+  ProcessOptions options = parseProcessOptions(argc, argv, program, allowStandalone);
+  Config config = Config::load(options.caseFile, options.overrides);
+  RunSettings run = readRunSettings(config, options.outputDir);
+  std::filesystem::create_directories(run.outputDir);
+  return ProcessCase{std::move(options), std::move(config), std::move(run)};
+}
+
 ReportedError logFailure(const std::exception& error) {
   logError(error.what());
   return ReportedError(error.what());

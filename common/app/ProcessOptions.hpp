@@ -2,7 +2,9 @@
 /// \file ProcessOptions.hpp
 /// Command-line options shared by fsi-fluid, fsi-structure and fsi-coupler.
 
+#include "common/Config.hpp"
 #include "common/Error.hpp"
+#include "common/app/RunOutput.hpp"
 #include "common/transport/PeerMonitor.hpp"
 
 #include <filesystem>
@@ -23,6 +25,16 @@ struct ProcessOptions {
 
 /// Parses argv; prints usage and exits 0 on --help; throws fsi::Error on bad options.
 ProcessOptions parseProcessOptions(int argc, char** argv, const std::string& program, bool allowStandalone);
+
+/// What every coupled-run process starts from: its options, the case and the run settings.
+struct ProcessCase {
+  ProcessOptions options;  ///< command line
+  Config config;           ///< the case with the --set overrides applied
+  RunSettings run;         ///< [time] and [output]
+};
+
+/// Parses the options, loads the case and reads `[time]` and `[output]`; creates the output folder.
+ProcessCase loadProcessCase(int argc, char** argv, const std::string& program, bool allowStandalone);
 
 /// Resolves a case argument: a folder means <folder>/case.toml.
 std::filesystem::path caseFileOf(const std::filesystem::path& arg);

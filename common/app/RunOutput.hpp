@@ -20,7 +20,7 @@ struct RunSettings {
 /// Reads `[time] dt, end` and `[output] dir` (relative to the case folder; `outOverride` wins when not empty).
 RunSettings readRunSettings(const Config& config, const std::filesystem::path& outOverride = {});
 
-/// Sections read by readRunSettings (for Config::rejectUnknown).
-inline const std::vector<std::string> runSections{"time", "output"};
+/// Sections read by readRunSettings plus `own` (for Config::rejectUnknown).
+inline std::vector<std::string> runSectionsAnd(const std::string& own) { return {"time", "output", own}; }
 
 } // namespace fsi::common

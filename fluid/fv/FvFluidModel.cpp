@@ -11,7 +11,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <optional>
+#include <string>
 
 namespace fsi::fluid {
 
@@ -19,6 +21,18 @@ namespace {
 
 using fv::FvSolver;
 using fv::Vec3;
+
+/// "current / peak" resident memory of the process in MiB (Linux; empty elsewhere).
+std::string memoryUse() {
+  std::ifstream in("/proc/self/status");
+  std::string line, rss, hwm;
+  while (std::getline(in, line)) {
+    if (line.rfind("VmRSS:", 0) == 0) rss = line.substr(6);
+    if (line.rfind("VmHWM:", 0) == 0) hwm = line.substr(6);
+  }
+  auto mib = [](const std::string& kb) { return kb.empty() ? std::string("?") : std::to_string(std::stol(kb) / 1024); };
+  return mib(rss) + " MiB resident (peak " + mib(hwm) + " MiB)";
+}
 
 /// FluidModel implementation on top of fv::FvSolver.
 class FvFluidModel final : public FluidModel {
@@ -32,9 +46,11 @@ public:
     common::logInfo("fv: mesh ", output_.mesh.filename().string(), ": ", mesh->nCells(), " cells, ", mesh->nFaces(),
                     " faces, ", mesh->patches().size(), " patches; max non-orthogonality ", q.maxNonOrthogonality,
                     " deg, max skewness ", q.maxSkewness, ", min volume ", q.minVolume, " m^3");
+    common::logInfo("fv: memory after reading the mesh: ", memoryUse());
     for (const auto& p : mesh->patches())
       if (settings.patches.at(p.name).type == fv::PatchType::Wall) output_.forcePatches.push_back(p.name);
     solver_ = std::make_unique<FvSolver>(std::move(mesh), std::move(settings));
+    common::logInfo("fv: memory after setting up the solver: ", memoryUse());
     for (const auto& pr : output_.probes) probeCells_.push_back(solver_->findCell(pr.point));
     if (!outputDir_.empty()) openOutputs();
     saved_ = solver_->saveState();
@@ -175,18 +191,18 @@ int runFvStandalone(const common::Config& config, const std::filesystem::path& o
   const auto start = std::chrono::steady_clock::now();
   double t = 0.0;
   for (long i = 0; i < nSteps; ++i) {
-    model->saveState();
-    model->advance(t, dt, none);
+    model->advance(t, dt, none); // stand-alone: no restore, so no saveState per step
     t = (i + 1) * dt;
     model->accept(t);
     const auto& rep = fvModel->lastReport();
-    if ((i + 1) % 50 == 0 || i + 1 == nSteps)
+    if ((i + 1) % 50 == 0 || i + 1 == nSteps || i < 3)
       common::logInfo("fv: step ", i + 1, "/", nSteps, " t = ", t, " s, Courant ", rep.courant,
-                      ", continuity ", rep.continuityError, ", pressure residual ", rep.pressure.finalResidual);
+                      ", continuity ", rep.continuityError, ", pressure residual ", rep.pressure.finalResidual, " (", rep.pressure.iterations,
+                      " iterations), momentum ", rep.momentum.iterations, " iterations");
   }
-  model->finish();
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  common::logInfo("fv: ", nSteps, " steps in ", secs, " s (", secs / nSteps, " s/step)");
+  model->finish(); // final VTK output, not part of the timing
+  common::logInfo("fv: ", nSteps, " steps in ", secs, " s (", secs / nSteps, " s/step); memory ", memoryUse());
   return 0;
 }
 

@@ -1,6 +1,4 @@
 add_executable(test_fluid LumpedFluidModelTest.cpp)
 target_link_libraries(test_fluid PRIVATE fsi_fluid GTest::gtest_main)
 gtest_discover_tests(test_fluid DISCOVERY_TIMEOUT 30)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/fv/CMakeLists.txt)
-  add_subdirectory(fv)
-endif()
+add_subdirectory(fv)
