@@ -21,4 +21,16 @@ assert last["theta_left"] == last["theta_right"], "asymmetric"
 assert float(last["pressure_drop"]) > 0
 PYEOF
 pass "default case: 200 windows, outputs complete"
+
+# Swapping the valve is a case change only: the tilting-disc case has one body, "disc".
+run "$FSI_SOURCE/cases/lumped_tilting_disc" --out "$work/disc" --set time.end=0.004 > "$work/disc.txt" 2>&1 \
+  || { cat "$work/disc.txt"; fail "tilting-disc case failed"; }
+head -1 "$work/disc/history.csv" | grep -q "^time,window,iterations,residual,converged,theta_disc,omega_disc,alpha_disc,moment_disc,flow_rate," \
+  || fail "tilting-disc columns: $(head -1 "$work/disc/history.csv")"
+$PY - "$work/disc/history.csv" <<'PYEOF' || fail "the disc did not start to open"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+assert len(rows) == 200 and float(rows[-1]["theta_disc"]) > float(rows[0]["theta_disc"]) >= 0.0
+PYEOF
+pass "tilting-disc valve swapped in by the case: one body, opening"
 echo "$checks passed, 0 failed"
