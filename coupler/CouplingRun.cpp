@@ -1,5 +1,6 @@
 #include "coupler/CouplingRun.hpp"
 
+#include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "coupler/History.hpp"
 
@@ -9,7 +10,8 @@
 
 namespace fsi::coupler {
 
-RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, SolverLink& link) {
+RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, SolverLink& link,
+                       bool stopOnNonConvergence) {
   using Clock = std::chrono::steady_clock;
   History history(run.outputDir / "history.csv");
   RunSummary summary;
@@ -23,6 +25,9 @@ RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, S
     link.accept(Step{w, static_cast<std::uint32_t>(r.iterations), t, run.dt, transport::Action::Accept});
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     history.add(t + run.dt, w, r, wall);
+    FSI_CHECK(r.converged || !stopOnNonConvergence, "window ", w, " (t = ", t, " s) did not converge in ",
+              r.iterations, " iterations; relative residual ", r.residual,
+              " ([coupling] on_max_iterations = \"fail\"; raise max_iterations or set it to \"continue\")");
     summary.iterations += r.iterations;
     summary.windows = w + 1;
     if (Clock::now() - lastLog > std::chrono::seconds(2) || w + 1 == n) {

@@ -17,7 +17,9 @@ struct RunSummary {
 };
 
 /// Runs windows 0 .. run.windows()−1 and stops the solvers; history.csv goes to run.outputDir.
-/// `link` and `scheme` are borrowed. Throws fsi::Error when a window fails.
-RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, SolverLink& link);
+/// `link` and `scheme` are borrowed. Throws fsi::Error when a window fails, and, when
+/// `stopOnNonConvergence`, after writing the row of a window that did not converge.
+RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, SolverLink& link,
+                       bool stopOnNonConvergence);
 
 } // namespace fsi::coupler

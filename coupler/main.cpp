@@ -14,13 +14,13 @@ namespace {
 
 int couplerMain(int argc, char** argv) {
   const auto [options, config, run] = common::loadProcessCase(argc, argv, "fsi-coupler", false);
-  coupler::readCouplingSettings(config);
+  const auto settings = coupler::readCouplingSettings(config);
   config.rejectUnknown(common::runSectionsAnd("coupling"));
 
   coupler::DdsSolverLink link(options.runId, options.heartbeat);
   try {
     auto scheme = coupler::makeCouplingScheme(config, link);
-    const auto summary = coupler::runCoupling(run, *scheme, link);
+    const auto summary = coupler::runCoupling(run, *scheme, link, settings.failOnMaxIterations);
     common::logInfo("run finished: ", summary.windows, " windows, ", summary.iterations, " fluid solves, ",
                     summary.wallTime, " s wall");
   } catch (const std::exception& e) {

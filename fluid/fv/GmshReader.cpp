@@ -6,12 +6,14 @@
 
 #include <map>
 #include <mutex>
+#include <omp.h>
 #include <unordered_map>
 
 namespace fsi::fluid::fv {
 
 namespace {
 std::once_flag gmshOnce;
+int processThreads = 1; // OpenMP threads of the process before gmsh was initialised
 
 std::string physicalName(int dim, int tag) {
   std::string name;
@@ -22,11 +24,24 @@ std::string physicalName(int dim, int tag) {
 
 void ensureGmshInitialized() {
   std::call_once(gmshOnce, [] {
+    // gmsh sets the OpenMP thread count of the whole process from General.NumThreads (default 1,
+    // kept: multi-threaded meshing is not reproducible); restore the count the process started
+    // with (OMP_NUM_THREADS or all cores) for the solver, here and after every reading
+    const int threads = omp_get_max_threads();
+    processThreads = threads;
     gmsh::initialize(0, nullptr, false);
     gmsh::option::setNumber("General.Terminal", 0);
     gmsh::option::setNumber("General.Verbosity", 2);
+    omp_set_num_threads(threads);
   });
 }
+
+GmshSerialScope::GmshSerialScope() {
+  ensureGmshInitialized();
+  omp_set_num_threads(1);
+}
+
+GmshSerialScope::~GmshSerialScope() { omp_set_num_threads(processThreads); }
 
 Mesh meshFromGmshModel() {
   std::vector<std::size_t> nodeTags;
@@ -130,7 +145,7 @@ Mesh meshFromGmshModel() {
 
 Mesh readGmshMesh(const std::filesystem::path& file) {
   FSI_CHECK(std::filesystem::is_regular_file(file), "mesh file ", file.string(), " does not exist");
-  ensureGmshInitialized();
+  const GmshSerialScope serial; // reproducible meshing; the solver's threads come back at return
   gmsh::clear();
   const bool geometry = file.extension() == ".geo";
   try {

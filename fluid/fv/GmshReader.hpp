@@ -11,6 +11,16 @@ namespace fsi::fluid::fv {
 /// Initialises the gmsh library once per process (quiet terminal); safe to call repeatedly.
 void ensureGmshInitialized();
 
+/// While alive, OpenMP runs one thread (gmsh meshes multi-threaded, and not reproducibly, when
+/// OpenMP has more); restores the process's thread count on destruction. Initialises gmsh.
+class GmshSerialScope {
+public:
+  GmshSerialScope();
+  ~GmshSerialScope();
+  GmshSerialScope(const GmshSerialScope&) = delete;
+  GmshSerialScope& operator=(const GmshSerialScope&) = delete;
+};
+
 /// Converts the mesh of the current gmsh model: 3-D linear elements (of the volume physical
 /// groups when there are any) become cells, 2-D physical groups become patches named after them.
 Mesh meshFromGmshModel();

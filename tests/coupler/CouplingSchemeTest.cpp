@@ -1,5 +1,7 @@
 #include "common/Config.hpp"
 #include "common/Error.hpp"
+#include "common/app/RunOutput.hpp"
+#include "coupler/CouplingRun.hpp"
 #include "coupler/CouplingScheme.hpp"
 #include "coupler/CouplingSettings.hpp"
 #include "coupler/LocalSolverLink.hpp"
@@ -157,11 +159,37 @@ TEST(CouplingScheme, WeakCouplingStabilityMatchesTheAddedMassAnalysis) {
   EXPECT_NEAR(factor, -ratio, 0.02 * ratio);
 }
 
-TEST(CouplingScheme, MaxIterationsFailsOrGoesOnAsConfigured) {
+TEST(CouplingScheme, MaxIterationsFailsOrGoesOnAsConfiguredWithTheRowWritten) {
   const std::string slow = "scheme = \"strong\"\nacceleration = \"constant\"\nrelaxation = 0.05\nmax_iterations = 3\n";
-  EXPECT_THROW(runCase(lumped(slow), 5, 2e-5), Error);
-  const auto t = runCase(lumped(slow + "on_max_iterations = \"continue\"\n"), 5, 2e-5);
-  EXPECT_EQ(t.iterations.back(), 3);
+  for (const char* mode : {"fail", "continue"}) {
+    const auto dir = lumpedCase() / mode;
+    std::filesystem::create_directories(dir);
+    const auto config = common::Config::fromString(
+        lumped(slow + "on_max_iterations = \"" + mode + "\"\n") + "[time]\ndt = 2e-5\nend = 1e-4\n", lumpedCase() / "case.toml");
+    auto structure = structure::makeStructureModel(config);
+    auto fluid = fluid::makeFluidModel(config, {});
+    coupler::LocalSolverLink link(*structure, *fluid);
+    auto scheme = coupler::makeCouplingScheme(config, link);
+    const auto settings = coupler::readCouplingSettings(config);
+    auto run = common::readRunSettings(config, dir);
+    bool failed = false;
+    try {
+      const auto summary = coupler::runCoupling(run, *scheme, link, settings.failOnMaxIterations);
+      EXPECT_EQ(summary.windows, 5u);
+      EXPECT_EQ(summary.iterations, 15);
+    } catch (const Error& e) {
+      failed = true;
+      EXPECT_NE(std::string(e.what()).find("did not converge in 3 iterations"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(failed, std::string(mode) == "fail");
+    // The window that did not converge is in history.csv with its iterations and residual.
+    std::ifstream in(dir / "history.csv");
+    std::string header, row;
+    std::getline(in, header);
+    ASSERT_TRUE(static_cast<bool>(std::getline(in, row)));
+    EXPECT_EQ(row.substr(row.find(',') + 1, 4), "0,3,");
+    EXPECT_NE(row.find(",0,"), std::string::npos); // converged = 0
+  }
 }
 
 TEST(CouplingScheme, RampedRelaxationFollowsTheStrongSolutionMoreClosely) {

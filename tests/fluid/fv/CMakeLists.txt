@@ -1,5 +1,6 @@
 # Tests of the finite-volume fluid model (meshes are generated with the gmsh API at run time).
 add_executable(test_fluid_fv
+  AmgTest.cpp
   FvTestMeshes.cpp
   MeshTest.cpp
   ModelTest.cpp
@@ -10,7 +11,9 @@ add_executable(test_fluid_fv
 )
 target_include_directories(test_fluid_fv PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(test_fluid_fv PRIVATE fsi_fv ${GMSH_LIBRARY} GTest::gtest_main)
-gtest_discover_tests(test_fluid_fv DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+# One OpenMP thread per test (ctest -j runs tests side by side; spinning threads on a busy machine
+# are many times slower); the AMG test sets its own thread count to exercise the threaded code.
+gtest_discover_tests(test_fluid_fv DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
 
 # The case folders cases/fv_* run stand-alone through fsi-fluid (meshed from their .geo at start-up),
 # shortened where the checked figure allows it; each checks a figure of the case README.
@@ -20,7 +23,7 @@ function(fv_case_test name case end)
   add_test(NAME FvCase.${name}
            COMMAND ${FV_CASE_RUNNER} ${FV_FLUID} ${PROJECT_SOURCE_DIR}/cases/${case}/case.toml
                    ${CMAKE_CURRENT_BINARY_DIR}/case-output/${case} ${end} ${ARGN})
-  set_tests_properties(FvCase.${name} PROPERTIES TIMEOUT 120 LABELS fv)
+  set_tests_properties(FvCase.${name} PROPERTIES TIMEOUT 120 LABELS fv ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 # Re 100 cavity to steady state (960 steps, about 1 s): centre u, README -0.2075 (Ghia -0.20581)
 fv_case_test(Cavity fv_cavity 12.0 "probes.csv|centre_ux|-0.2075|0.002" "probes.csv|vortex_ux|0.0039|0.002")

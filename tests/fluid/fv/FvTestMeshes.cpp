@@ -99,7 +99,10 @@ std::filesystem::path makeBoxMesh(const std::filesystem::path& file, BoxCells ce
     gmsh::model::occ::synchronize();
   }
   namePatches([&](double x, double y, double z) { return boxName(x, y, z, lx, ly, lz); });
-  gmsh::model::mesh::generate(3);
+  {
+    const fsi::fluid::fv::GmshSerialScope serial; // reproducible meshes
+    gmsh::model::mesh::generate(3);
+  }
   writeMesh(file, version);
   return file;
 }
@@ -116,7 +119,10 @@ std::filesystem::path makePipeMesh(const std::filesystem::path& file, double r, 
     if (std::abs(x - l) < 1e-9) return std::string("outlet");
     return std::string("wall");
   });
-  gmsh::model::mesh::generate(3);
+  {
+    const fsi::fluid::fv::GmshSerialScope serial; // reproducible meshes
+    gmsh::model::mesh::generate(3);
+  }
   writeMesh(file, version);
   return file;
 }
@@ -163,7 +169,10 @@ std::filesystem::path makeCylinderChannelMesh(const std::filesystem::path& file,
     if (std::abs(y) < e || std::abs(y - 0.41) < e) return std::string("walls");
     return std::string("cylinder");
   });
-  gmsh::model::mesh::generate(3);
+  {
+    const fsi::fluid::fv::GmshSerialScope serial; // reproducible meshes
+    gmsh::model::mesh::generate(3);
+  }
   writeMesh(file, 4.1);
   return file;
 }
