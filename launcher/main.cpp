@@ -86,13 +86,23 @@ std::string makeRunId() {
   return id.str();
 }
 
-/// Last line of a text file ("" when missing or empty).
-std::string lastLine(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::string line, last;
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  return last;
+/// First line and last complete line of a text file ("" when missing); reads only the file's tail.
+std::pair<std::string, std::string> firstAndLastLine(const std::filesystem::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string first;
+  if (!std::getline(in, first)) return {};
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  const std::streamoff from = std::max<std::streamoff>(static_cast<std::streamoff>(first.size()) + 1, size - 8192);
+  if (from >= size) return {first, ""};
+  std::string tail(static_cast<std::size_t>(size - from), '\0');
+  in.seekg(from);
+  in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+  const auto end = tail.rfind('\n'); // a row still being written has no newline yet
+  if (end == std::string::npos) return {first, ""};
+  const auto begin = tail.rfind('\n', end == 0 ? 0 : end - 1);
+  if (begin == std::string::npos && from > static_cast<std::streamoff>(first.size()) + 1) return {first, ""};
+  return {first, tail.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1))};
 }
 
 /// Last error line of a process log, for the launcher's summary.
@@ -114,12 +124,9 @@ std::vector<std::string> split(const std::string& s) {
 
 /// Progress line from the last row of history.csv.
 std::string progress(const std::filesystem::path& history, double end, double wall) {
-  std::ifstream in(history);
-  std::string header, line, last;
-  if (!std::getline(in, header)) return "starting";
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
+  const auto [header, last] = firstAndLastLine(history);
   if (last.empty()) return "starting";
+  try {
   const auto names = split(header), values = split(last);
   std::ostringstream out;
   out.precision(4);
@@ -133,6 +140,9 @@ std::string progress(const std::filesystem::path& history, double end, double wa
   }
   out << "  (" << wall << " s)";
   return out.str();
+  } catch (const std::exception&) {
+    return "running";
+  }
 }
 
 int launch(int argc, char** argv) {
@@ -232,7 +242,7 @@ int launch(int argc, char** argv) {
     return 1;
   }
   // All three exited 0: the coupler only does so after the last window.
-  const std::string last = lastLine(run.outputDir / "history.csv");
+  const std::string last = firstAndLastLine(run.outputDir / "history.csv").second;
   FSI_CHECK(!last.empty() && std::stod(split(last).front()) >= run.end - 0.5 * run.dt,
             "run ended without reaching [time] end = ", run.end, " s (see the logs in ", run.outputDir.string(), ")");
   common::logInfo("run finished in ", wall, " s: ", progress(run.outputDir / "history.csv", run.end, wall));
