@@ -18,20 +18,22 @@ int fluidMain(int argc, char** argv) {
               ": --standalone runs the finite-volume model only (model = \"fv\")");
     return fluid::runFvStandalone(config, run.outputDir);
   }
-  auto model = fluid::makeFluidModel(config, run.outputDir);
-  config.rejectUnknown(common::runSectionsAnd("fluid"));
-
-  common::SolverCallbacks<transport::Loads> callbacks;
-  callbacks.solve = [&](const transport::Command& cmd) {
-    if (cmd.action == transport::Action::Advance) model->saveState();
-    else model->restoreState();
-    return fluid::loadsMessage(model->advance(cmd.t, cmd.dt, cmd.kinematics));
+  std::unique_ptr<fluid::FluidModel> model;
+  const std::function<common::SolverCallbacks<transport::Loads>()> setup = [&] {
+    model = fluid::makeFluidModel(config, run.outputDir);
+    config.rejectUnknown(common::runSectionsAnd("fluid"));
+    common::logInfo("case ", config.file().string(), ", model ", config.text("fluid.model", std::nullopt));
+    common::SolverCallbacks<transport::Loads> callbacks;
+    callbacks.solve = [&](const transport::Command& cmd) {
+      if (cmd.action == transport::Action::Advance) model->saveState();
+      else model->restoreState();
+      return fluid::loadsMessage(model->advance(cmd.t, cmd.dt, cmd.kinematics));
+    };
+    callbacks.accept = [&](const transport::Command& cmd) { model->accept(cmd.t + cmd.dt); };
+    callbacks.stop = [&] { model->finish(); };
+    return callbacks;
   };
-  callbacks.accept = [&](const transport::Command& cmd) { model->accept(cmd.t + cmd.dt); };
-  callbacks.stop = [&] { model->finish(); };
-  common::logInfo("case ", config.file().string(), ", model ", config.text("fluid.model", std::nullopt));
-  common::serveCommands(transport::Role::Fluid, options.runId, options.heartbeat, transport::topics::loads,
-                        callbacks);
+  common::serveCommands(transport::Role::Fluid, options.runId, options.heartbeat, transport::topics::loads, setup);
   return 0;
 }
 

@@ -16,32 +16,37 @@ namespace {
 
 int structureMain(int argc, char** argv) {
   const auto [options, config, run] = common::loadProcessCase(argc, argv, "fsi-structure", false);
-  auto model = structure::makeStructureModel(config);
-  config.rejectUnknown(common::runSectionsAnd("structure"));
-  common::CsvWriter events(run.outputDir / "events.csv", {"time", "body", "stop", "event", "impact_velocity"});
-
-  common::SolverCallbacks<transport::Kinematics> callbacks;
-  callbacks.solve = [&](const transport::Command& cmd) {
-    if (cmd.action == transport::Action::Advance) model->saveState();
-    else model->restoreState();
-    model->advance(cmd.t, cmd.dt, structure::momentsFromLoads(*model, cmd.loads));
-    return structure::kinematicsMessage(*model);
+  std::unique_ptr<structure::StructureModel> model;
+  std::unique_ptr<common::CsvWriter> events;
+  const std::function<common::SolverCallbacks<transport::Kinematics>()> setup = [&] {
+    model = structure::makeStructureModel(config);
+    config.rejectUnknown(common::runSectionsAnd("structure"));
+    events = std::make_unique<common::CsvWriter>(run.outputDir / "events.csv",
+                                                 std::vector<std::string>{"time", "body", "stop", "event", "impact_velocity"});
+    std::string names;
+    for (const auto& n : model->bodyNames()) names += " " + n;
+    common::logInfo("case ", config.file().string(), ", bodies:", names);
+    common::SolverCallbacks<transport::Kinematics> callbacks;
+    callbacks.solve = [&](const transport::Command& cmd) {
+      if (cmd.action == transport::Action::Advance) model->saveState();
+      else model->restoreState();
+      model->advance(cmd.t, cmd.dt, structure::momentsFromLoads(*model, cmd.loads));
+      return structure::kinematicsMessage(*model);
+    };
+    callbacks.accept = [&](const transport::Command&) {
+      model->accept();
+      for (const auto& e : model->takeEvents()) {
+        common::logInfo("t = ", e.time, " s: ", e.body, e.release ? " leaves the " : " hits the ",
+                        structure::stopName(e.stop), " stop", e.release ? "" : common::concat(" at ", e.impactVelocity, " rad/s"));
+        events->rowText({common::formatNumber(e.time), e.body, structure::stopName(e.stop),
+                         e.release ? "release" : "impact", common::formatNumber(e.impactVelocity)});
+      }
+    };
+    callbacks.stop = [] {};
+    return callbacks;
   };
-  callbacks.accept = [&](const transport::Command&) {
-    model->accept();
-    for (const auto& e : model->takeEvents()) {
-      common::logInfo("t = ", e.time, " s: ", e.body, e.release ? " leaves the " : " hits the ", structure::stopName(e.stop),
-                      " stop", e.release ? "" : common::concat(" at ", e.impactVelocity, " rad/s"));
-      events.rowText({common::formatNumber(e.time), e.body, structure::stopName(e.stop), e.release ? "release" : "impact",
-                      common::formatNumber(e.impactVelocity)});
-    }
-  };
-  callbacks.stop = [] {};
-  std::string names;
-  for (const auto& n : model->bodyNames()) names += " " + n;
-  common::logInfo("case ", config.file().string(), ", bodies:", names);
-  common::serveCommands(transport::Role::Structure, options.runId, options.heartbeat,
-                        transport::topics::kinematics, callbacks);
+  common::serveCommands(transport::Role::Structure, options.runId, options.heartbeat, transport::topics::kinematics,
+                        setup);
   return 0;
 }
 

@@ -25,9 +25,11 @@ template <class Output> struct SolverCallbacks {
 /// Accept per window). Any exception is published as a Failed status (so the others stop) and rethrown.
 /// The fluid (`self` = Fluid) also reads the structure's kinematics, for commands whose input
 /// comes straight from the structure (one hop less per window).
+/// `setup` builds the solver and returns its callbacks; it runs once heartbeats are going, so a
+/// long set-up (a large mesh) does not look like a dead process, and a failing one is reported.
 template <class Output>
 void serveCommands(transport::Role self, const std::string& runId, const transport::HeartbeatSettings& hb,
-                   const char* outputTopic, const SolverCallbacks<Output>& callbacks) {
+                   const char* outputTopic, const std::function<SolverCallbacks<Output>()>& setup) {
   using namespace transport;
   Participant participant(runId);
   const Role other = self == Role::Fluid ? Role::Structure : Role::Fluid;
@@ -37,6 +39,7 @@ void serveCommands(transport::Role self, const std::string& runId, const transpo
   std::optional<Reader<Kinematics>> structureOutput;
   if (self == Role::Fluid) structureOutput.emplace(participant, topics::kinematics);
   try {
+    const SolverCallbacks<Output> callbacks = setup();
     monitor.report(State::Ready);
     std::optional<Command> unaccepted; // last window solved and not accepted yet
     auto acceptPending = [&] {

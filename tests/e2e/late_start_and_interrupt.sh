@@ -32,4 +32,20 @@ if pgrep -f -- "--out $out" > /dev/null; then fail "interrupt: a process is stil
 [ "$(wc -l < "$out/history.csv")" -gt 20 ] || fail "interrupt: history.csv lost its rows"
 grep -q "interrupted" "$work/int.txt" || fail "interrupt: no message"
 pass "Ctrl-C: all three stopped, exit 130, history kept"
+# A solver whose set-up fails (here started by hand with a bad key) tells the others at once.
+out="$work/setup"
+mkdir -p "$out"
+common=(--case "$case_file" --run-id "setup-$$" --out "$out")
+"$FSI_BIN/fsi-coupler" "${common[@]}" > "$out/coupler.log" 2>&1 & pc=$!
+"$FSI_BIN/fsi-fluid" "${common[@]}" > "$out/fluid.log" 2>&1 & pf=$!
+"$FSI_BIN/fsi-structure" "${common[@]}" --set structure.inertia=-1 > "$out/structure.log" 2>&1 & ps=$!
+start=$(date +%s)
+for p in $pc $pf $ps; do
+  set +e; wait $p; code=$?; set -e
+  [ "$code" -ne 0 ] || fail "set-up failure: a process exited 0"
+done
+[ $(( $(date +%s) - start )) -le 5 ] || fail "set-up failure: the others took more than 5 s to stop"
+grep -q "fsi-structure failed: .*\[structure\] inertia = -1 is out of range" "$out/coupler.log" \
+  || { cat "$out/coupler.log"; fail "set-up failure: the coupler does not give the structure's reason"; }
+pass "a solver failing in its set-up stops the others at once, with its reason"
 echo "$checks passed, 0 failed"
