@@ -16,6 +16,11 @@ Vec3 PatchCondition::velocity(const Vec3& x, const Vec3& n, double t) const {
   } else if (profile == InletProfile::ParabolicChannel) {
     const double s = (x - centre).dot(across.normalized());
     shape = std::max(0.0, 1.0 - s * s / (radius * radius));
+  } else if (profile == InletProfile::ParabolicDuct) {
+    const Vec3 a = across.normalized();
+    const Vec3 b = n.cross(a).normalized();
+    const double s = (x - centre).dot(a), q = (x - centre).dot(b);
+    shape = std::max(0.0, 1.0 - s * s / (radius * radius)) * std::max(0.0, 1.0 - q * q / (radius * radius));
   }
   return speedAt(t) * shape * dir;
 }

@@ -20,7 +20,8 @@ enum class PatchType { Wall, VelocityInlet, PressureInlet, PressureOutlet, Symme
 enum class InletProfile {
   Uniform,         ///< same speed on every face
   Parabolic,       ///< speed * (1 - r^2/R^2), r = distance from the axis through `centre` along the patch normal
-  ParabolicChannel ///< speed * (1 - s^2/R^2), s = distance from `centre` along `across` (plane channel)
+  ParabolicChannel, ///< speed * (1 - s^2/R^2), s = distance from `centre` along `across` (plane channel)
+  ParabolicDuct     ///< speed * (1 - s^2/R^2)(1 - q^2/R^2), s along `across`, q along normal x `across` (square duct)
 };
 
 /// Condition of one patch, as configured.
@@ -33,7 +34,7 @@ struct PatchCondition {
   std::optional<Vec3> direction;                    ///< inlet flow direction (default: inward normal)
   Vec3 centre = Vec3::Zero();                       ///< profile centre [m]
   double radius = 0.0;                              ///< profile radius or channel half-height [m]
-  Vec3 across = Vec3::UnitY();                      ///< across-channel direction (ParabolicChannel)
+  Vec3 across = Vec3::UnitY();                      ///< across-channel direction (ParabolicChannel, ParabolicDuct)
   double pressure = 0.0;                            ///< static pressure of a pressure patch [Pa]
   std::shared_ptr<const common::TimeTable> pressureTable; ///< pressure vs time [s -> Pa] (replaces pressure)
   double pressureAmplitude = 0.0;                   ///< harmonic part: + amplitude cos(omega t + phase) [Pa]

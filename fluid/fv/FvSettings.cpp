@@ -33,7 +33,7 @@ PatchCondition readPatch(const Config& c, const std::string& base) {
     bc.wallVelocity = vec3(c, base + ".velocity", Vec3::Zero());
   } else if (type == "velocity_inlet") {
     bc.type = PatchType::VelocityInlet;
-    const std::string profile = c.text(base + ".profile", "uniform", {"uniform", "parabolic", "parabolic_channel"});
+    const std::string profile = c.text(base + ".profile", "uniform", {"uniform", "parabolic", "parabolic_channel", "parabolic_duct"});
     if (c.has(base + ".speed_table")) {
       bc.speedTable = std::make_shared<common::TimeTable>(common::TimeTable::read(
           c.existingFile(base + ".speed_table"), c.boolean(base + ".table_periodic", false)));
@@ -42,10 +42,12 @@ PatchCondition readPatch(const Config& c, const std::string& base) {
     }
     if (c.has(base + ".direction")) bc.direction = direction(c, base + ".direction", std::nullopt);
     if (profile != "uniform") {
-      bc.profile = profile == "parabolic" ? InletProfile::Parabolic : InletProfile::ParabolicChannel;
+      bc.profile = profile == "parabolic"           ? InletProfile::Parabolic
+                   : profile == "parabolic_channel" ? InletProfile::ParabolicChannel
+                                                    : InletProfile::ParabolicDuct;
       bc.centre = vec3(c, base + ".centre", std::nullopt);
       bc.radius = c.real(base + ".radius", std::nullopt, Range::positive(), "m");
-      if (bc.profile == InletProfile::ParabolicChannel) bc.across = direction(c, base + ".across", std::nullopt);
+      if (bc.profile != InletProfile::Parabolic) bc.across = direction(c, base + ".across", std::nullopt);
     }
   } else if (type == "pressure_inlet" || type == "pressure_outlet") {
     bc.type = type == "pressure_inlet" ? PatchType::PressureInlet : PatchType::PressureOutlet;

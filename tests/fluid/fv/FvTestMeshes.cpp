@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <map>
+#include <string>
+#include <unistd.h>
 #include <vector>
 
 namespace fsi::fluid::fv::test {
@@ -67,7 +69,8 @@ std::string boxName(double x, double y, double z, double lx, double ly, double l
 } // namespace
 
 std::filesystem::path scratchDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsi_fv_test_" + name);
+  // One folder per test process: tests of one executable run in parallel under CTest.
+  const auto dir = std::filesystem::temp_directory_path() / ("fsi_fv_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -1,0 +1,31 @@
+// DFG 3D-1Z (Schäfer & Turek 1996): channel 2.5 m x 0.41 m x 0.41 m, cylinder D = 0.1 m with its
+// axis along z through (0.5, 0.2), spanning the channel height. Tetrahedra, refined at the cylinder.
+SetFactory("OpenCASCADE");
+H = 0.41;
+DefineConstant[ hmin = {0.012, Name "hmin"}, hmax = {0.04, Name "hmax"} ];
+Box(1) = {0, 0, 0, 2.5, H, H};
+Cylinder(2) = {0.5, 0.2, 0, 0, 0, H, 0.05};
+BooleanDifference(3) = { Volume{1}; Delete; }{ Volume{2}; Delete; };
+e = 1e-6;
+cyl[] = Surface In BoundingBox{0.45 - e, 0.15 - e, -e, 0.55 + e, 0.25 + e, H + e};
+Field[1] = Distance;
+Field[1].SurfacesList = {cyl[]};
+Field[2] = Threshold;
+Field[2].InField = 1;
+Field[2].SizeMin = hmin;
+Field[2].SizeMax = hmax;
+Field[2].DistMin = 0.01;
+Field[2].DistMax = 0.4;
+Background Field = 2;
+Mesh.MeshSizeExtendFromBoundary = 0;
+Mesh.MeshSizeFromPoints = 0;
+Mesh.MeshSizeFromCurvature = 0;
+Physical Surface("inlet") = Surface In BoundingBox{-e, -e, -e, e, H + e, H + e};
+Physical Surface("outlet") = Surface In BoundingBox{2.5 - e, -e, -e, 2.5 + e, H + e, H + e};
+Physical Surface("cylinder") = {cyl[]};
+walls[] = Surface In BoundingBox{-e, -e, -e, 2.5 + e, e, H + e};
+walls[] += Surface In BoundingBox{-e, H - e, -e, 2.5 + e, H + e, H + e};
+walls[] += Surface In BoundingBox{-e, -e, -e, 2.5 + e, H + e, e};
+walls[] += Surface In BoundingBox{-e, -e, H - e, 2.5 + e, H + e, H + e};
+Physical Surface("walls") = {walls[]};
+Physical Volume("fluid") = {3};
