@@ -188,7 +188,7 @@ int launch(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   auto lastShown = start - std::chrono::hours(1);
   std::optional<std::size_t> firstFailure;
-  std::optional<std::chrono::steady_clock::time_point> failedAt;
+  auto failedAt = std::chrono::steady_clock::time_point::max(); // when the first process failed
   const auto grace = std::chrono::milliseconds(static_cast<long>(o.heartbeatTimeout * 1000) + 2000);
   bool interruptedSent = false;
   while (!group.allEnded()) {
@@ -207,11 +207,11 @@ int launch(int argc, char** argv) {
       group.signalAll(SIGTERM);
       interruptedSent = true;
     }
-    if (failedAt && std::chrono::steady_clock::now() - *failedAt > grace) {
+    if (failedAt != std::chrono::steady_clock::time_point::max() && std::chrono::steady_clock::now() - failedAt > grace) {
       common::logError("processes still running ", std::chrono::duration<double>(grace).count(),
                        " s after the failure: terminating them");
       group.signalAll(SIGKILL);
-      failedAt.reset();
+      failedAt = std::chrono::steady_clock::time_point::max();
     }
     const auto now = std::chrono::steady_clock::now();
     if (now - lastShown > (tty ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000))) {

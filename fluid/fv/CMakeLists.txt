@@ -18,5 +18,3 @@ target_include_directories(fsi_fv PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${GMSH_IN
 target_link_libraries(fsi_fv
   PUBLIC fsi_common Eigen3::Eigen OpenMP::OpenMP_CXX
   PRIVATE SuiteSparse::cholmod ${GMSH_LIBRARY})
-# Everything linking the fv library (fsi-fluid's main.cpp through fsi_fluid) sees it is available.
-target_compile_definitions(fsi_fv INTERFACE FSI_HAVE_FV=1)

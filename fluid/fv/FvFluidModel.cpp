@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <malloc.h>
 #include <optional>
 #include <string>
 
@@ -50,14 +51,19 @@ public:
     for (const auto& p : mesh->patches())
       if (settings.patches.at(p.name).type == fv::PatchType::Wall) output_.forcePatches.push_back(p.name);
     solver_ = std::make_unique<FvSolver>(std::move(mesh), std::move(settings));
+    malloc_trim(0); // set-up temporaries (AMG products, gradient stencils) back to the system
     common::logInfo("fv: memory after setting up the solver: ", memoryUse());
     for (const auto& pr : output_.probes) probeCells_.push_back(solver_->findCell(pr.point));
     if (!outputDir_.empty()) openOutputs();
-    saved_ = solver_->saveState();
+    // the saved state is taken at the first saveState (the coupler saves before every advance;
+    // a stand-alone run never does, and keeps no copy of the fields)
   }
 
   void saveState() override { saved_ = solver_->saveState(); }
-  void restoreState() override { solver_->restoreState(saved_); }
+  void restoreState() override {
+    if (!saved_) saved_ = solver_->saveState(); // nothing saved yet: the current state is the saved one
+    solver_->restoreState(*saved_);
+  }
 
   FluidResult advance(double t, double dt, const std::vector<transport::BodyKinematics>& bodies) override {
     if (std::abs(solver_->time() - t) > 1e-9 * std::max(1.0, std::abs(t))) solver_->setTime(t);
@@ -165,7 +171,7 @@ private:
   std::filesystem::path outputDir_;
   fv::FvOutputSettings output_;
   std::unique_ptr<FvSolver> solver_;
-  FvSolver::State saved_;
+  std::optional<FvSolver::State> saved_;
   std::vector<int> probeCells_;
   fv::StepReport last_;
   long accepted_ = 0;

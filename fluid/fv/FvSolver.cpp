@@ -121,7 +121,7 @@ void FvSolver::updateBoundaryPressure(double t) {
 }
 
 std::array<GradField, 3> FvSolver::velocityGradient() const {
-  return {gradient_(u_.col(0), ub_.col(0)), gradient_(u_.col(1), ub_.col(1)), gradient_(u_.col(2), ub_.col(2))};
+  return gradient_.vector(u_, ub_);
 }
 
 void FvSolver::setVelocity(const VectorField& u) {

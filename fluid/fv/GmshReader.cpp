@@ -4,6 +4,7 @@
 
 #include <gmsh.h>
 
+#include <malloc.h>
 #include <map>
 #include <mutex>
 #include <omp.h>
@@ -164,6 +165,7 @@ Mesh readGmshMesh(const std::filesystem::path& file) {
   try {
     Mesh mesh = meshFromGmshModel();
     gmsh::clear();
+    malloc_trim(0); // give gmsh's freed model memory back to the system
     return mesh;
   } catch (const fsi::Error& e) {
     gmsh::clear();

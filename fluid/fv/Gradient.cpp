@@ -4,6 +4,8 @@
 
 #include <Eigen/LU>
 
+#include <algorithm>
+
 namespace fsi::fluid::fv {
 
 Gradient::Gradient(const Mesh& mesh, GradientScheme scheme) : mesh_(&mesh), scheme_(scheme) { update(); }
@@ -22,12 +24,37 @@ void Gradient::update() {
     a[own[f]] += dd;
     if (f < m.nInternalFaces()) a[nei[f]] += dd;
   }
-  inverse_.resize(n);
+  const int nif = m.nInternalFaces();
+  start_.assign(n + 1, 0);
+  for (int c = 0; c < n; ++c) start_[c + 1] = start_[c] + static_cast<int>(m.cellFaces()[c].size());
+  other_.resize(start_[n]);
+  weight_.resize(start_[n]);
+  int degenerate = -1;
+#pragma omp parallel for schedule(static)
   for (int c = 0; c < n; ++c) {
     Eigen::FullPivLU<Eigen::Matrix3d> lu(a[c]);
-    FSI_CHECK(lu.isInvertible(), "least-squares gradient: cell ", c, " has a degenerate stencil");
-    inverse_[c] = lu.inverse();
+    if (!lu.isInvertible()) {
+#pragma omp critical(fsi_fv_gradient)
+      degenerate = std::max(degenerate, c);
+      continue;
+    }
+    const Eigen::Matrix3d inv = lu.inverse();
+    int k = start_[c];
+    for (int f : m.cellFaces()[c]) {
+      const Vec3& df = d[f];
+      const double w = 1.0 / df.squaredNorm();
+      if (f < nif) {
+        const bool isOwner = own[f] == c;
+        other_[k] = isOwner ? nei[f] : own[f];
+        weight_[k] = inv * ((isOwner ? w : -w) * df);
+      } else {
+        other_[k] = -1 - (f - nif);
+        weight_[k] = inv * (w * df);
+      }
+      ++k;
+    }
   }
+  FSI_CHECK(degenerate < 0, "least-squares gradient: cell ", degenerate, " has a degenerate stencil");
 }
 
 GradField Gradient::operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary) const {
@@ -36,26 +63,28 @@ GradField Gradient::operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, co
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
-  GradField g = GradField::Zero(n, 3);
+  GradField g(n, 3);
   if (scheme_ == GradientScheme::LeastSquares) {
-    const auto& d = m.delta();
+    const int* st = start_.data();
+    const int* ot = other_.data();
+    const Vec3* wt = weight_.data();
 #pragma omp parallel for schedule(static)
     for (int c = 0; c < n; ++c) {
-      Vec3 b = Vec3::Zero();
-      for (int f : m.cellFaces()[c]) {
-        const Vec3& df = d[f];
-        const double w = 1.0 / df.squaredNorm();
-        if (f < nif) {
-          const int other = own[f] == c ? nei[f] : own[f];
-          const double sign = own[f] == c ? 1.0 : -1.0;
-          b += (sign * w) * df * (cell[other] - cell[c]);
-        } else {
-          b += w * df * (boundary[f - nif] - cell[c]);
-        }
+      const double vc = cell[c];
+      double gx = 0.0, gy = 0.0, gz = 0.0;
+      for (int k = st[c]; k < st[c + 1]; ++k) {
+        const int o = ot[k];
+        const double dv = (o >= 0 ? cell[o] : boundary[-1 - o]) - vc;
+        gx += wt[k].x() * dv;
+        gy += wt[k].y() * dv;
+        gz += wt[k].z() * dv;
       }
-      g.row(c) = (inverse_[c] * b).transpose();
+      g(c, 0) = gx;
+      g(c, 1) = gy;
+      g(c, 2) = gz;
     }
   } else {
+    g.setZero();
     const auto& S = m.faceAreas();
     const auto& w = m.weights();
     for (int f = 0; f < nif; ++f) {
@@ -65,6 +94,29 @@ GradField Gradient::operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, co
     }
     for (int f = nif; f < m.nFaces(); ++f) g.row(own[f]) += boundary[f - nif] * S[f].transpose();
     for (int c = 0; c < n; ++c) g.row(c) /= m.cellVolumes()[c];
+  }
+  return g;
+}
+
+std::array<GradField, 3> Gradient::vector(const VectorField& cell, const VectorField& boundary) const {
+  if (scheme_ != GradientScheme::LeastSquares)
+    return {(*this)(cell.col(0), boundary.col(0)), (*this)(cell.col(1), boundary.col(1)),
+            (*this)(cell.col(2), boundary.col(2))};
+  const int n = mesh_->nCells();
+  std::array<GradField, 3> g{GradField(n, 3), GradField(n, 3), GradField(n, 3)};
+  const int* st = start_.data();
+  const int* ot = other_.data();
+  const Vec3* wt = weight_.data();
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < n; ++c) {
+    const Vec3 vc = cell.row(c).transpose();
+    Eigen::Matrix3d acc = Eigen::Matrix3d::Zero(); // acc(k, i) = d u_k / d x_i
+    for (int k = st[c]; k < st[c + 1]; ++k) {
+      const int o = ot[k];
+      const Vec3 dv = (o >= 0 ? Vec3(cell.row(o).transpose()) : Vec3(boundary.row(-1 - o).transpose())) - vc;
+      acc.noalias() += dv * wt[k].transpose();
+    }
+    for (int k = 0; k < 3; ++k) g[k].row(c) = acc.row(k);
   }
   return g;
 }

@@ -7,6 +7,7 @@
 #include "fluid/fv/Mesh.hpp"
 
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 namespace fsi::fluid::fv {
@@ -21,13 +22,19 @@ public:
   /// Gradient of a scalar given its cell values and its values on the boundary faces
   /// (indexed face - nInternalFaces; empty faces must carry the owner value).
   GradField operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary) const;
+  /// Gradients of the three components of a vector field (one pass over the mesh).
+  std::array<GradField, 3> vector(const VectorField& cell, const VectorField& boundary) const;
   /// The scheme in use.
   GradientScheme scheme() const { return scheme_; }
 
 private:
   const Mesh* mesh_;
   GradientScheme scheme_;
-  std::vector<Eigen::Matrix3d> inverse_; // least squares: inverse of sum w d d^T per cell
+  // least squares, per cell c (rows start_[c] .. start_[c+1]) and face: the other cell, or
+  // -1 - (boundary face index), and the weight W = (sum w d d^T)^-1 w d (d from c outward), so that
+  // grad_c = sum W (value_other - value_c)
+  std::vector<int> start_, other_;
+  std::vector<Vec3> weight_;
 };
 
 } // namespace fsi::fluid::fv

@@ -19,22 +19,96 @@ double relResidual(const SparseMatrixRM& a, const Eigen::VectorXd& b, const Eige
 
 SolveStatus solveBiCGStab(const SparseMatrixRM& a, const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance,
                           int maxIterations) {
+  // Right-preconditioned BiCGSTAB (Jacobi) with fused, OpenMP-parallel vector loops; the same
+  // algorithm and stopping test (|b - A x| / |b|) as Eigen::BiCGSTAB.
   SolveStatus st;
-  st.initialResidual = relResidual(a, b, x);
-  if (st.initialResidual <= tolerance || b.norm() == 0.0) {
-    if (b.norm() == 0.0) x.setZero();
-    st.finalResidual = b.norm() == 0.0 ? 0.0 : st.initialResidual;
+  const int n = static_cast<int>(a.rows());
+  const double nb = b.norm();
+  if (nb == 0.0) {
+    x.setZero();
     return st;
   }
-  Eigen::BiCGSTAB<SparseMatrixRM, Eigen::DiagonalPreconditioner<double>> solver;
-  solver.setTolerance(tolerance);
-  solver.setMaxIterations(maxIterations);
-  solver.compute(a);
-  Eigen::VectorXd guess = x;
-  x = solver.solveWithGuess(b, guess);
-  st.iterations = static_cast<int>(solver.iterations());
-  st.finalResidual = solver.error();
-  st.converged = solver.info() == Eigen::Success;
+  Eigen::VectorXd r(n), r0(n), p(n), v(n), y(n), z(n), t(n), dinv(n);
+  {
+    const int* outer = a.outerIndexPtr();
+    const int* inner = a.innerIndexPtr();
+    const double* val = a.valuePtr();
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      double d = 0.0;
+      for (int k = outer[i]; k < outer[i + 1]; ++k)
+        if (inner[k] == i) d = val[k];
+      dinv[i] = d != 0.0 ? 1.0 / d : 1.0;
+    }
+  }
+  multiply(a, x, t);
+  double rr = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+  for (int i = 0; i < n; ++i) {
+    r[i] = b[i] - t[i];
+    r0[i] = r[i];
+    p[i] = 0.0;
+    v[i] = 0.0;
+    rr += r[i] * r[i];
+  }
+  st.initialResidual = std::sqrt(rr) / nb;
+  st.finalResidual = st.initialResidual;
+  if (st.initialResidual <= tolerance) return st;
+  const double tol2 = tolerance * tolerance * nb * nb;
+  double rho = 1.0, alpha = 1.0, omega = 1.0;
+  double r0sq = rr;
+  int restarts = 0;
+  for (int it = 1; it <= maxIterations; ++it) {
+    double rhoNew = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : rhoNew) if (n > 20000)
+    for (int i = 0; i < n; ++i) rhoNew += r0[i] * r[i];
+    if (std::abs(rhoNew) < 1e-32 * r0sq) { // r0 nearly orthogonal to r: restart with r0 = r
+      r0 = r;
+      r0sq = rr;
+      rhoNew = rr;
+      rho = alpha = omega = 1.0;
+      p.setZero();
+      v.setZero();
+      if (++restarts > 10) break;
+    }
+    const double beta = (rhoNew / rho) * (alpha / omega);
+    rho = rhoNew;
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      p[i] = r[i] + beta * (p[i] - omega * v[i]);
+      y[i] = dinv[i] * p[i];
+    }
+    multiply(a, y, v);
+    double r0v = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : r0v) if (n > 20000)
+    for (int i = 0; i < n; ++i) r0v += r0[i] * v[i];
+    alpha = rho / r0v;
+#pragma omp parallel for schedule(static) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      r[i] -= alpha * v[i]; // s
+      z[i] = dinv[i] * r[i];
+    }
+    multiply(a, z, t);
+    double ts = 0.0, tt = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : ts, tt) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      ts += t[i] * r[i];
+      tt += t[i] * t[i];
+    }
+    omega = tt > 0.0 ? ts / tt : 0.0;
+    rr = 0.0;
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+    for (int i = 0; i < n; ++i) {
+      x[i] += alpha * y[i] + omega * z[i];
+      r[i] -= omega * t[i];
+      rr += r[i] * r[i];
+    }
+    st.iterations = it;
+    st.finalResidual = std::sqrt(rr) / nb;
+    if (rr <= tol2) return st;
+    if (omega == 0.0) break;
+  }
+  st.converged = false;
   return st;
 }
 
@@ -44,7 +118,7 @@ struct PressureSolver::Impl {
                            Eigen::IncompleteCholesky<double, Eigen::Lower, Eigen::AMDOrdering<int>>>
       pcg;
   std::unique_ptr<AmgPreconditioner> amg;
-  SparseMatrixRM matrix;
+  const SparseMatrixRM* matrix = nullptr; // borrowed (see setMatrix)
   std::size_t bytes = 0;
 };
 
@@ -54,7 +128,7 @@ PressureSolver::PressureSolver(Kind kind, double tolerance, int maxIterations)
 PressureSolver::~PressureSolver() = default;
 
 void PressureSolver::setMatrix(const SparseMatrixRM& a) {
-  impl_->matrix = a;
+  impl_->matrix = &a;
   if (kind_ == Kind::Cholmod) {
     Eigen::SparseMatrix<double> col = a;
     impl_->cholmod.compute(col);
@@ -63,14 +137,14 @@ void PressureSolver::setMatrix(const SparseMatrixRM& a) {
     impl_->bytes = static_cast<std::size_t>(impl_->cholmod.cholmod().memory_inuse);
   } else if (kind_ == Kind::Amg) {
     impl_->amg.reset();
-    impl_->amg = std::make_unique<AmgPreconditioner>(impl_->matrix);
+    impl_->amg = std::make_unique<AmgPreconditioner>(a);
     impl_->bytes = impl_->amg->memoryBytes();
     common::logInfo("fv: pressure AMG, ", impl_->amg->levels(), " levels, operator complexity ",
                     impl_->amg->operatorComplexity(), ", ", impl_->bytes / 1048576.0, " MiB");
   } else {
     impl_->pcg.setTolerance(tolerance_);
     impl_->pcg.setMaxIterations(maxIterations_);
-    impl_->pcg.compute(impl_->matrix);
+    impl_->pcg.compute(a);
     FSI_CHECK(impl_->pcg.info() == Eigen::Success, "pressure preconditioner construction failed");
     impl_->bytes = static_cast<std::size_t>(a.nonZeros()) * 12;
   }
@@ -78,7 +152,7 @@ void PressureSolver::setMatrix(const SparseMatrixRM& a) {
 
 SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const {
   SolveStatus st;
-  st.initialResidual = relResidual(impl_->matrix, b, x);
+  st.initialResidual = relResidual(*impl_->matrix, b, x);
   if (b.norm() == 0.0) {
     x.setZero();
     return st;
@@ -86,9 +160,9 @@ SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) 
   if (kind_ == Kind::Cholmod) {
     x = impl_->cholmod.solve(b);
     st.converged = impl_->cholmod.info() == Eigen::Success;
-    st.finalResidual = relResidual(impl_->matrix, b, x);
+    st.finalResidual = relResidual(*impl_->matrix, b, x);
   } else if (kind_ == Kind::Amg) {
-    const CgResult r = amgCg(impl_->matrix, *impl_->amg, b, x, tolerance_, maxIterations_);
+    const CgResult r = amgCg(*impl_->matrix, *impl_->amg, b, x, tolerance_, maxIterations_);
     st.iterations = r.iterations;
     st.finalResidual = r.finalResidual;
     st.converged = r.converged;

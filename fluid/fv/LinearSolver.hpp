@@ -33,7 +33,8 @@ public:
   PressureSolver(const PressureSolver&) = delete;
   PressureSolver& operator=(const PressureSolver&) = delete;
 
-  /// Sets (and factorises or preconditions) the SPD matrix; call again when it changes.
+  /// Sets (and factorises or preconditions) the SPD matrix; call again when it changes. The
+  /// matrix is borrowed: it must stay alive and unchanged until the next setMatrix.
   void setMatrix(const SparseMatrixRM& a);
   /// Solves for x (initial guess on entry for PCG).
   SolveStatus solve(const Eigen::VectorXd& b, Eigen::VectorXd& x) const;

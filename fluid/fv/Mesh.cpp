@@ -121,8 +121,80 @@ Mesh::Mesh(std::vector<Vec3> points, std::vector<CellShape> shapes, std::vector<
               centre.x(), ", ", centre.y(), ", ", centre.z(), ")");
   }
   buildTopology(boundaryFaces, boundaryPatch, patchNames);
+  // Renumber the cells by reverse Cuthill-McKee: neighbouring cells get close indices, so the
+  // matrix and face loops read memory nearly in order (gmsh's Delaunay numbering is scattered).
+  const std::vector<int> order = reverseCuthillMcKee();
+  bool identity = true;
+  for (std::size_t i = 0; i < order.size() && identity; ++i) identity = order[i] == static_cast<int>(i);
+  if (!identity) {
+    std::vector<CellShape> shapes(order.size());
+    std::vector<std::vector<int>> nodes(order.size());
+    std::vector<int> zones(order.size());
+    for (std::size_t i = 0; i < order.size(); ++i) {
+      shapes[i] = shapes_[order[i]];
+      nodes[i] = std::move(cellNodes_[order[i]]);
+      zones[i] = cellZones_[order[i]];
+    }
+    shapes_ = std::move(shapes);
+    cellNodes_ = std::move(nodes);
+    cellZones_ = std::move(zones);
+    owner_.clear();
+    neighbour_.clear();
+    faceNodes_.clear();
+    patches_.clear();
+    cellFaces_.clear();
+    buildTopology(boundaryFaces, boundaryPatch, patchNames);
+  }
   computeGeometry();
   computeQuality();
+}
+
+std::vector<int> Mesh::reverseCuthillMcKee() const {
+  const int n = static_cast<int>(cellNodes_.size());
+  std::vector<int> degree(n, 0);
+  for (int f = 0; f < nInternal_; ++f) {
+    ++degree[owner_[f]];
+    ++degree[neighbour_[f]];
+  }
+  std::vector<int> start(n + 1, 0);
+  for (int c = 0; c < n; ++c) start[c + 1] = start[c] + degree[c];
+  std::vector<int> adj(start[n]);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (int f = 0; f < nInternal_; ++f) {
+    adj[fill[owner_[f]]++] = neighbour_[f];
+    adj[fill[neighbour_[f]]++] = owner_[f];
+  }
+  std::vector<int> order;
+  order.reserve(n);
+  std::vector<char> seen(n, 0);
+  std::vector<int> level;
+  auto bfs = [&](int root, std::vector<int>& out) { // Cuthill-McKee order of root's component
+    std::size_t head = out.size();
+    out.push_back(root);
+    seen[root] = 1;
+    while (head < out.size()) {
+      const int c = out[head++];
+      const std::size_t first = out.size();
+      for (int k = start[c]; k < start[c + 1]; ++k)
+        if (!seen[adj[k]]) {
+          seen[adj[k]] = 1;
+          out.push_back(adj[k]);
+        }
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(first), out.end(),
+                [&](int a, int b) { return degree[a] < degree[b] || (degree[a] == degree[b] && a < b); });
+    }
+  };
+  for (int c0 = 0; c0 < n; ++c0) {
+    if (seen[c0]) continue;
+    // pseudo-peripheral root: last cell of a BFS from c0 (one sweep), lowest degree on ties
+    level.clear();
+    bfs(c0, level);
+    int root = level.back();
+    for (int c : level) seen[c] = 0;
+    bfs(root, order);
+  }
+  std::reverse(order.begin(), order.end());
+  return order;
 }
 
 int Mesh::findPatch(const std::string& name) const {

@@ -114,6 +114,7 @@ public:
   std::vector<double> movePoints(const std::vector<Vec3>& newPoints);
 
 private:
+  std::vector<int> reverseCuthillMcKee() const; // new-to-old cell order
   void buildTopology(const std::vector<std::vector<int>>& boundaryFaces, const std::vector<int>& boundaryPatch,
                      const std::vector<std::string>& patchNames);
   void computeGeometry();

@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace fsi::fluid::fv;
 
@@ -135,4 +138,35 @@ TEST(FvMesh, MovePointsSweptVolume) {
 
 TEST(FvMesh, MissingFileIsAnError) {
   EXPECT_THROW(readGmshMesh("/nonexistent/mesh.msh"), fsi::Error);
+}
+
+TEST(FvMesh, GeoScriptIsMeshedInMemory) {
+  const auto dir = test::scratchDir("mesh_geo");
+  {
+    std::ofstream geo(dir / "box.geo");
+    geo << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 0.5, 0.25};\n"
+           "Mesh.MeshSizeMin = 0.2;\nMesh.MeshSizeMax = 0.2;\ne = 1e-6;\n"
+           "Physical Surface(\"left\") = Surface In BoundingBox{-e, -e, -e, e, 0.5 + e, 0.25 + e};\n"
+           "all[] = Surface{:};\nleft[] = Surface In BoundingBox{-e, -e, -e, e, 0.5 + e, 0.25 + e};\n"
+           "Physical Surface(\"rest\") = {all[]};\nPhysical Surface(\"rest\") -= {left[]};\n"
+           "Physical Volume(\"fluid\") = {1};\n";
+  }
+  const Mesh m = readGmshMesh(dir / "box.geo");
+  EXPECT_GT(m.nCells(), 20);
+  EXPECT_NEAR(m.quality().totalVolume, 0.125, 1e-9);
+  EXPECT_GE(m.findPatch("left"), 0);
+  EXPECT_GE(m.findPatch("rest"), 0);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator{}), 1)
+      << "meshing a .geo writes nothing next to it";
+  // a broken script is an error naming the file
+  {
+    std::ofstream bad(dir / "bad.geo");
+    bad << "SetFactory(\"OpenCASCADE\");\nBox(1) = {0, 0, 0, 1, 1;\n";
+  }
+  try {
+    readGmshMesh(dir / "bad.geo");
+    ADD_FAILURE() << "no error for a broken .geo";
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.geo"), std::string::npos) << e.what();
+  }
 }
