@@ -33,6 +33,16 @@ FvSolver::FvSolver(std::unique_ptr<Mesh> mesh, FvSettings settings)
   }
   const int n = m.nCells();
   const int nb = m.nBoundaryFaces();
+  if (settings_.gradient == GradientScheme::LeastSquares) {
+    std::vector<char> skip(nb, 0);
+    for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+      const PatchCondition& bc = *patchBc_[pi];
+      if (bc.fixesPressure() || bc.type == PatchType::Empty) continue;
+      const Patch& pa = m.patches()[pi];
+      for (int f = pa.start; f < pa.end(); ++f) skip[f - m.nInternalFaces()] = 1;
+    }
+    extrapolation_ = std::make_unique<Gradient>(m, settings_.gradient, std::move(skip));
+  }
   u_ = VectorField::Zero(n, 3);
   for (int c = 0; c < n; ++c) u_.row(c) = settings_.initialVelocity.transpose();
   p_ = Eigen::VectorXd::Constant(n, settings_.initialPressure);
@@ -53,8 +63,7 @@ FvSolver::FvSolver(std::unique_ptr<Mesh> mesh, FvSettings settings)
       std::make_unique<PressureSolver>(kind, settings_.pressureTolerance, settings_.pressureMaxIterations);
   buildPressureMatrix();
   setVelocity(u_);
-  updateBoundaryPressure(time_);
-  gradP_ = gradient_(p_, pb_);
+  updatePressureGradient(time_);
 }
 
 FvSolver::~FvSolver() = default;
@@ -100,24 +109,45 @@ void FvSolver::updateBoundaryVelocity(double t) {
   }
 }
 
-void FvSolver::updateBoundaryPressure(double t) {
+void FvSolver::updatePressureGradient(double t) {
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
+  // The gradient sees the fixed pressure on pressure patches and zero gradient elsewhere (the
+  // boundary condition of the pressure correction). Extrapolating there with the cell's own
+  // gradient instead reduces the least-squares fit of a wall cell to its internal neighbours (the
+  // three of a tetrahedron) and lets a near-wall pressure mode bias the gradient that drives the
+  // momentum (Poiseuille pipe on tetrahedra: wall-cell dp/dx 2.4x the pressure slope, wall shear
+  // 23 % high, first-order pressure drop).
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     const Patch& pa = m.patches()[pi];
     const PatchCondition& bc = *patchBc_[pi];
     const double pFixed = bc.fixesPressure() ? bc.pressureAt(t) : 0.0;
-    for (int f = pa.start; f < pa.end(); ++f) {
-      const int c = own[f];
-      if (bc.fixesPressure())
-        pb_[f - nif] = pFixed;
-      else if (bc.type == PatchType::Empty)
-        pb_[f - nif] = p_[c];
-      else
-        pb_[f - nif] = p_[c] + gradP_.row(c).dot(m.delta()[f]);
-    }
+    for (int f = pa.start; f < pa.end(); ++f) pb_[f - nif] = bc.fixesPressure() ? pFixed : p_[own[f]];
   }
+  gradP_ = gradient_(p_, pb_);
+  // face pressures (loads, patch means): extrapolated from the cell with the gradient of the
+  // interior values (no zero-gradient assumption at the wall)
+  const GradField g = extrapolationGradient();
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const PatchCondition& bc = *patchBc_[pi];
+    if (bc.fixesPressure() || bc.type == PatchType::Empty) continue;
+    for (int f = pa.start; f < pa.end(); ++f) pb_[f - nif] = p_[own[f]] + g.row(own[f]).dot(m.delta()[f]);
+  }
+}
+
+GradField FvSolver::extrapolationGradient() const {
+  if (!extrapolation_) return gradP_;
+  const Mesh& m = *mesh_;
+  const int nif = m.nInternalFaces();
+  Eigen::VectorXd pg(m.nBoundaryFaces());
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    const Patch& pa = m.patches()[pi];
+    const bool keep = patchBc_[pi]->fixesPressure();
+    for (int f = pa.start; f < pa.end(); ++f) pg[f - nif] = keep ? pb_[f - nif] : p_[m.owner()[f]];
+  }
+  return (*extrapolation_)(p_, pg);
 }
 
 std::array<GradField, 3> FvSolver::velocityGradient() const {
@@ -150,8 +180,7 @@ void FvSolver::setVelocity(const VectorField& u) {
 void FvSolver::setPressure(const Eigen::VectorXd& p) {
   FSI_CHECK(p.size() == mesh_->nCells(), "setPressure: wrong size");
   p_ = p;
-  updateBoundaryPressure(time_);
-  gradP_ = gradient_(p_, pb_);
+  updatePressureGradient(time_);
 }
 
 void FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, FvMatrix& m) const {
@@ -251,8 +280,7 @@ StepReport FvSolver::step(double dt) {
   phiOld_ = phi_;
 
   updateBoundaryVelocity(t1);
-  updateBoundaryPressure(t1);
-  gradP_ = gradient_(p_, pb_);
+  updatePressureGradient(t1);
 
   StepReport rep;
   FvMatrix mom(m, 3);
@@ -317,8 +345,7 @@ StepReport FvSolver::step(double dt) {
     }
     p_ += (settings_.density / tau) * psi;
     updateBoundaryVelocity(t1);
-    updateBoundaryPressure(t1);
-    gradP_ = gradient_(p_, pb_);
+    updatePressureGradient(t1);
   }
 
   // diagnostics
@@ -384,12 +411,13 @@ int FvSolver::findCell(const Vec3& point) const {
 std::vector<ProbeValue> FvSolver::sample(const std::vector<Vec3>& points, const std::vector<int>& cells) const {
   assert(points.size() == cells.size());
   const auto gradU = velocityGradient();
+  const GradField gradP = extrapolationGradient();
   std::vector<ProbeValue> out(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     const int c = cells[i];
     const Vec3 dx = points[i] - mesh_->cellCentres()[c];
     out[i].cell = c;
-    out[i].pressure = p_[c] + gradP_.row(c).dot(dx.transpose());
+    out[i].pressure = p_[c] + gradP.row(c).dot(dx.transpose());
     for (int k = 0; k < 3; ++k) out[i].velocity[k] = u_(c, k) + gradU[k].row(c).dot(dx.transpose());
   }
   return out;

@@ -102,7 +102,12 @@ public:
 
 private:
   void updateBoundaryVelocity(double t);
-  void updateBoundaryPressure(double t);
+  /// Pressure gradient gradP_ (zero-gradient pressure on the patches that do not fix it) and the
+  /// boundary face pressures pb_ (fixed, or extrapolated with extrapolationGradient()).
+  void updatePressureGradient(double t);
+  /// Pressure gradient for extrapolation to the boundary (faces, probes): least squares of the
+  /// interior values, without the zero-gradient faces (gradP_ for the Gauss scheme).
+  GradField extrapolationGradient() const;
   std::array<GradField, 3> velocityGradient() const;
   void assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, FvMatrix& m) const;
   Eigen::VectorXd predictedFlux(double tau) const;
@@ -115,6 +120,7 @@ private:
   std::vector<const PatchCondition*> patchBc_;
   std::optional<Vec3> emptyNormal_;
   Gradient gradient_;
+  std::unique_ptr<Gradient> extrapolation_; ///< least squares without the zero-gradient pressure faces
   MatrixPattern pattern_;
   SparseMatrixRM momentumMatrix_, pressureMatrix_;
   std::unique_ptr<PressureSolver> pressureSolver_;

@@ -2,29 +2,40 @@
 
 #include "common/Error.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
 #include <algorithm>
 
 namespace fsi::fluid::fv {
 
-Gradient::Gradient(const Mesh& mesh, GradientScheme scheme) : mesh_(&mesh), scheme_(scheme) { update(); }
+Gradient::Gradient(const Mesh& mesh, GradientScheme scheme, std::vector<char> skipBoundary)
+    : mesh_(&mesh), scheme_(scheme), skip_(std::move(skipBoundary)) {
+  FSI_CHECK(skip_.empty() || static_cast<int>(skip_.size()) == mesh.nBoundaryFaces(),
+            "gradient: boundary mask of the wrong size");
+  update();
+}
 
 void Gradient::update() {
   if (scheme_ != GradientScheme::LeastSquares) return;
   const Mesh& m = *mesh_;
   const int n = m.nCells();
   std::vector<Eigen::Matrix3d> a(n, Eigen::Matrix3d::Zero());
+  std::vector<Eigen::Matrix3d> aSkipped(skip_.empty() ? 0 : n, Eigen::Matrix3d::Zero());
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
   const auto& d = m.delta();
+  const int nif = m.nInternalFaces();
   for (int f = 0; f < m.nFaces(); ++f) {
     const Vec3& df = d[f];
     const Eigen::Matrix3d dd = df * df.transpose() / df.squaredNorm();
+    if (!skip_.empty() && f >= nif && skip_[f - nif]) {
+      aSkipped[own[f]] += dd;
+      continue;
+    }
     a[own[f]] += dd;
-    if (f < m.nInternalFaces()) a[nei[f]] += dd;
+    if (f < nif) a[nei[f]] += dd;
   }
-  const int nif = m.nInternalFaces();
   start_.assign(n + 1, 0);
   for (int c = 0; c < n; ++c) start_[c + 1] = start_[c] + static_cast<int>(m.cellFaces()[c].size());
   other_.resize(start_[n]);
@@ -32,7 +43,15 @@ void Gradient::update() {
   int degenerate = -1;
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < n; ++c) {
-    Eigen::FullPivLU<Eigen::Matrix3d> lu(a[c]);
+    // skipped faces stay in where the others leave the fit (near-)singular
+    bool useSkipped = false;
+    if (!skip_.empty() && !aSkipped[c].isZero(0.0)) {
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(a[c], Eigen::EigenvaluesOnly);
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> esAll(a[c] + aSkipped[c], Eigen::EigenvaluesOnly);
+      useSkipped = es.eigenvalues()[0] < 0.05 * esAll.eigenvalues()[2];
+    }
+    const Eigen::Matrix3d ac = useSkipped ? Eigen::Matrix3d(a[c] + aSkipped[c]) : a[c];
+    Eigen::FullPivLU<Eigen::Matrix3d> lu(ac);
     if (!lu.isInvertible()) {
 #pragma omp critical(fsi_fv_gradient)
       degenerate = std::max(degenerate, c);
@@ -49,7 +68,8 @@ void Gradient::update() {
         weight_[k] = inv * ((isOwner ? w : -w) * df);
       } else {
         other_[k] = -1 - (f - nif);
-        weight_[k] = inv * (w * df);
+        const bool skipped = !skip_.empty() && skip_[f - nif] && !useSkipped;
+        weight_[k] = skipped ? Vec3::Zero() : Vec3(inv * (w * df));
       }
       ++k;
     }

@@ -15,8 +15,10 @@ namespace fsi::fluid::fv {
 /// Computes cell gradients of scalars from cell values and boundary-face values.
 class Gradient {
 public:
-  /// Prepares the operator on `mesh` (borrowed; call update() after the mesh moves).
-  Gradient(const Mesh& mesh, GradientScheme scheme);
+  /// Prepares the operator on `mesh` (borrowed; call update() after the mesh moves). Least squares
+  /// leaves out the boundary faces flagged in `skipBoundary` (indexed face - nInternalFaces; empty
+  /// = none) in every cell whose other faces still determine the gradient.
+  Gradient(const Mesh& mesh, GradientScheme scheme, std::vector<char> skipBoundary = {});
   /// Recomputes the geometric factors (after mesh motion).
   void update();
   /// Gradient of a scalar given its cell values and its values on the boundary faces
@@ -30,6 +32,7 @@ public:
 private:
   const Mesh* mesh_;
   GradientScheme scheme_;
+  std::vector<char> skip_;
   // least squares, per cell c (rows start_[c] .. start_[c+1]) and face: the other cell, or
   // -1 - (boundary face index), and the weight W = (sum w d d^T)^-1 w d (d from c outward), so that
   // grad_c = sum W (value_other - value_c)

@@ -79,15 +79,18 @@ PipeErrors runPipe(double h) {
 } // namespace
 
 TEST(FvPoiseuille, TetrahedralPipeConverges) {
-  const PipeErrors coarse = runPipe(R / 3.0);
-  const PipeErrors fine = runPipe(R / 5.0);
+  // R/4 and R/6: at R/3 (1803 tets, three cells across the radius) the profile is not yet in the
+  // asymptotic range (R/3 -> R/5 gives profile order 1.5 with errors 1.09 % and 0.50 %).
+  const PipeErrors coarse = runPipe(R / 4.0);
+  const PipeErrors fine = runPipe(R / 6.0);
   const double orderProfile = std::log(coarse.profileL2 / fine.profileL2) / std::log(coarse.h / fine.h);
   const double orderDp = std::log(coarse.pressureDrop / fine.pressureDrop) / std::log(coarse.h / fine.h);
   std::printf("Poiseuille observed order: profile %.2f, pressure drop %.2f\n", orderProfile, orderDp);
-  // expected: second order for the velocity profile; the pressure drop carries the one-sided wall
-  // shear of the near-wall tetrahedra and converges at first order (h = R/8 gives 0.98 %).
-  EXPECT_LT(fine.profileL2, 0.012);
-  EXPECT_LT(fine.pressureDrop, 0.022);
+  // expected: second order for both. The pressure-drop error left is geometric, as on a prism pipe
+  // of the same size: the faceted wall and the inlet flux of the parabolic profile taken at the
+  // face centres (inflow +0.9 % at R/4, +0.4 % at R/6).
+  EXPECT_LT(fine.profileL2, 0.006);
+  EXPECT_LT(fine.pressureDrop, 0.018);
   EXPECT_GT(orderProfile, 1.6);
-  EXPECT_GT(orderDp, 0.7);
+  EXPECT_GT(orderDp, 1.5);
 }
