@@ -25,9 +25,13 @@ RunSummary runCoupling(const common::RunSettings& run, CouplingScheme& scheme, S
     link.accept(Step{w, static_cast<std::uint32_t>(r.iterations), t, run.dt, transport::Action::Accept});
     const double wall = std::chrono::duration<double>(Clock::now() - t0).count();
     history.add(t + run.dt, w, r, wall);
-    FSI_CHECK(r.converged || !stopOnNonConvergence, "window ", w, " (t = ", t, " s) did not converge in ",
-              r.iterations, " iterations; relative residual ", r.residual,
-              " ([coupling] on_max_iterations = \"fail\"; raise max_iterations or set it to \"continue\")");
+    if (!r.converged) {
+      const std::string text = common::concat("window ", w, " (t = ", t, " s) did not converge in ", r.iterations,
+                                              " iterations; relative residual ", r.residual);
+      FSI_CHECK(!stopOnNonConvergence, text,
+                " ([coupling] on_max_iterations = \"fail\"; raise max_iterations or set it to \"continue\")");
+      common::logWarning(text, "; going on as [coupling] on_max_iterations = \"continue\"");
+    }
     summary.iterations += r.iterations;
     summary.windows = w + 1;
     if (Clock::now() - lastLog > std::chrono::seconds(2) || w + 1 == n) {

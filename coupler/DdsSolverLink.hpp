@@ -19,10 +19,10 @@ public:
   ~DdsSolverLink() override;
   transport::Kinematics solveStructure(const Step& step, const std::vector<transport::BodyLoads>& loads) override;
   transport::Loads solveFluid(const Step& step, const std::vector<transport::BodyKinematics>& kinematics) override;
-  /// Records progress only: the solvers accept a window on the next Advance or on Stop.
   /// Sends both commands at once; the fluid takes the structure's kinematics straight from its topic.
   std::pair<transport::Kinematics, transport::Loads> solveStructureThenFluid(
       const Step& step, const std::vector<transport::BodyLoads>& loads) override;
+  /// Records progress only: the solvers accept a window on the next Advance or on Stop.
   void accept(const Step& step) override;
   void stop(const Step& step) override;
   /// Tells the solvers that the coupler failed (they stop at once).

@@ -1,6 +1,5 @@
 #include "coupler/StrongCouplingScheme.hpp"
 
-#include "common/Log.hpp"
 #include "coupler/CouplingData.hpp"
 #include "coupler/SolverLink.hpp"
 
@@ -57,11 +56,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     result.iterations = k;
     if (cTheta && cOmega && cMoment) break;
     if (k >= settings_.maxIterations) {
-      result.converged = false; // reported in history.csv; the run loop decides whether to stop
-      if (!settings_.failOnMaxIterations)
-        common::logWarning("window ", window, " (t = ", t, " s) did not converge in ", k,
-                           " iterations; relative residual ", result.residual,
-                           "; going on as [coupling] on_max_iterations = \"continue\"");
+      result.converged = false; // reported in history.csv; the run loop stops or warns
       break;
     }
     const Eigen::VectorXd next =

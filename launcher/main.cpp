@@ -98,11 +98,13 @@ std::pair<std::string, std::string> firstAndLastLine(const std::filesystem::path
   std::string tail(static_cast<std::size_t>(size - from), '\0');
   in.seekg(from);
   in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
-  const auto end = tail.rfind('\n'); // a row still being written has no newline yet
+  const auto end = tail.rfind('\n');
   if (end == std::string::npos) return {first, ""};
-  const auto begin = tail.rfind('\n', end == 0 ? 0 : end - 1);
-  if (begin == std::string::npos && from > static_cast<std::streamoff>(first.size()) + 1) return {first, ""};
-  return {first, tail.substr(begin == std::string::npos ? 0 : begin + 1, end - (begin == std::string::npos ? 0 : begin + 1))};
+  tail.resize(end); // drop a row still being written (no newline yet)
+  const auto begin = tail.rfind('\n');
+  const bool tailStartsARow = from == static_cast<std::streamoff>(first.size()) + 1;
+  if (begin == std::string::npos && !tailStartsARow) return {first, ""}; // the row began before the tail
+  return {first, tail.substr(begin == std::string::npos ? 0 : begin + 1)};
 }
 
 /// Last error line of a process log, for the launcher's summary.
