@@ -75,7 +75,7 @@ Background Field = 5;
 Mesh.MeshSizeExtendFromBoundary = 0;
 Mesh.MeshSizeFromPoints = 0;
 Mesh.MeshSizeFromCurvature = 0;
-Mesh.OptimizeThreshold = 0.8; // tetrahedra of a lower quality are optimised (gmsh's default 0.3)
+Mesh.OptimizeThreshold = 0.5; // tetrahedra of a lower quality are optimised (gmsh's default 0.3)
 If (width <= 0)
   Extrude {0, 0, span} { Surface{3}; Layers{1}; Recombine; }
 EndIf
