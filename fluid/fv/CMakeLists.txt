@@ -29,6 +29,7 @@ add_library(fsi_fv STATIC
   post/FvOutputs.cpp
   post/Loads.cpp
   post/PatchMeans.cpp
+  post/PressureDifferences.cpp
   post/Probes.cpp
   remesh/FieldTransfer.cpp
   remesh/Remesher.cpp)

@@ -4,6 +4,7 @@
 #include "common/Error.hpp"
 #include "fluid/fv/motion/MeshMotion.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -99,6 +100,17 @@ BodySpec readBody(const Config& c, const std::string& name) {
   return b;
 }
 
+PressureDifferenceSpec readPressureDifference(const Config& c, const std::string& body, const std::string& name) {
+  const std::string base = "fluid.bodies." + body + ".pressure_difference." + name;
+  PressureDifferenceSpec d;
+  d.body = body;
+  d.name = name;
+  d.point = vec3(c, base + ".point", std::nullopt);
+  d.outerNormal = direction(c, base + ".outer_normal", std::nullopt);
+  d.radius = c.real(base + ".radius", std::nullopt, Range::positive(), "m");
+  return d;
+}
+
 } // namespace
 
 void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
@@ -168,20 +180,36 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   o.downstreamPatch = c.text("fluid.downstream_patch", "");
   o.momentPoint = vec3(c, "fluid.output.moment_point", Vec3::Zero());
   o.vtkInterval = static_cast<int>(c.integer("fluid.output.vtk_interval", 0, Range::closed(0, 1e9)));
+  o.vtkAngles = c.reals("fluid.output.vtk_angles_deg", std::vector<double>{}, Range::closed(-180.0, 180.0));
+  for (double& a : o.vtkAngles) a *= degree;
+  FSI_CHECK(o.vtkAngles.empty() || !s.bodies.empty(), c.where("fluid.output.vtk_angles_deg"),
+            ": snapshots at body angles need a [fluid.bodies.<name>] section");
+  o.pressureDifferences.clear();
+  for (const auto& b : s.bodies)
+    for (const auto& name : c.subsections("fluid.bodies." + b.name + ".pressure_difference"))
+      o.pressureDifferences.push_back(readPressureDifference(c, b.name, name));
   o.forcesInterval = static_cast<int>(c.integer("fluid.output.forces_interval", 1, Range::closed(1, 1e9)));
 }
 
 void checkAgainstMesh(const FvSettings& s, const FvOutputSettings& o, const Mesh& mesh) {
-  std::string missing;
-  for (const auto& p : mesh.patches())
-    if (!s.patches.count(p.name)) missing += (missing.empty() ? "" : ", ") + p.name;
+  std::vector<std::string> names;
+  for (const auto& p : mesh.patches()) names.push_back(p.name);
+  checkAgainstPatches(s, o, names);
+}
+
+void checkAgainstPatches(const FvSettings& s, const FvOutputSettings& o, const std::vector<std::string>& names) {
+  const auto has = [&](const std::string& name) { return std::find(names.begin(), names.end(), name) != names.end(); };
+  std::string missing, all;
+  for (const auto& p : names) {
+    if (!s.patches.count(p)) missing += (missing.empty() ? "" : ", ") + p;
+    all += (all.empty() ? "" : ", ") + p;
+  }
   FSI_CHECK(missing.empty(), "mesh patches without a boundary condition ([fluid.patches.<name>]): ", missing);
   for (const auto& [name, bc] : s.patches)
-    FSI_CHECK(mesh.findPatch(name) >= 0, "[fluid.patches.", name, "]: the mesh has no patch '", name, "'");
+    FSI_CHECK(has(name), "[fluid.patches.", name, "]: the mesh has no patch '", name, "' (its patches: ", all, ")");
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     const BodySpec& b = s.bodies[i];
-    const int pi = mesh.findPatch(b.patch);
-    FSI_CHECK(pi >= 0, "[fluid.bodies.", b.name, "] patch = \"", b.patch, "\": the mesh has no such patch");
+    FSI_CHECK(has(b.patch), "[fluid.bodies.", b.name, "] patch = \"", b.patch, "\": the mesh has no such patch");
     FSI_CHECK(s.patches.at(b.patch).type == PatchType::Wall, "[fluid.bodies.", b.name, "] patch '", b.patch,
               "' is a ", patchTypeName(s.patches.at(b.patch).type), " patch; a body's patch must be a wall");
     for (std::size_t j = 0; j < i; ++j)
@@ -189,7 +217,7 @@ void checkAgainstMesh(const FvSettings& s, const FvOutputSettings& o, const Mesh
                 "] name the same patch '", b.patch, "'");
   }
   for (const std::string* key : {&o.flowRatePatch, &o.upstreamPatch, &o.downstreamPatch})
-    FSI_CHECK(key->empty() || mesh.findPatch(*key) >= 0, "[fluid] patch '", *key, "' named for monitoring does not exist");
+    FSI_CHECK(key->empty() || has(*key), "[fluid] patch '", *key, "' named for monitoring does not exist");
   FSI_CHECK(o.upstreamPatch.empty() == o.downstreamPatch.empty(),
             "[fluid] upstream_patch and downstream_patch must be given together");
 }

@@ -32,6 +32,17 @@ struct ProbeSpec {
   Vec3 point;       ///< location [m]
 };
 
+/// Pressure difference across a body near a point of its surface
+/// (`[fluid.bodies.<body>.pressure_difference.<name>]`): the mean pressure on the body's outer
+/// surface minus that on its inner surface, over the faces near the point.
+struct PressureDifferenceSpec {
+  std::string body;   ///< body name
+  std::string name;   ///< name (column `<body>_<name>_dp` of pressure_difference.csv)
+  Vec3 point;         ///< a point of the body at its mesh angle, such as the mid-point of an edge [m]
+  Vec3 outerNormal;   ///< unit normal of the outer surface there at the mesh angle, pointing into the fluid
+  double radius;      ///< faces whose centre lies within this distance of the point along the surface [m]
+};
+
 /// When and how the mesh is made anew (`[fluid.remesh]`).
 struct RemeshSpec {
   bool enabled = false;              ///< remake the mesh from its geometry script at the bodies' angles
@@ -75,6 +86,8 @@ struct FvOutputSettings {
   std::string upstreamPatch;               ///< pressure drop = mean p(upstream) - mean p(downstream)
   std::string downstreamPatch;             ///< see upstreamPatch
   int vtkInterval = 0;                     ///< steps between VTK files (0: only the last)
+  std::vector<double> vtkAngles;           ///< a VTK file when a body passes one of these angles [rad]
+  std::vector<PressureDifferenceSpec> pressureDifferences; ///< rows of pressure_difference.csv
   int forcesInterval = 1;                  ///< steps between rows of forces.csv/probes.csv
 };
 
@@ -86,5 +99,9 @@ void readFvSettings(const common::Config& config, FvSettings& settings, FvOutput
 /// body names an existing patch, a body's patch is a wall of its own, empty patches are planar
 /// slabs. Throws fsi::Error otherwise.
 void checkAgainstMesh(const FvSettings& settings, const FvOutputSettings& output, const Mesh& mesh);
+
+/// The checks of checkAgainstMesh on the mesh's patch names alone (a case checked before its mesh is made).
+void checkAgainstPatches(const FvSettings& settings, const FvOutputSettings& output,
+                         const std::vector<std::string>& patchNames);
 
 } // namespace fsi::fluid::fv

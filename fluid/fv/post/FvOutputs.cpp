@@ -1,5 +1,6 @@
 #include "fluid/fv/post/FvOutputs.hpp"
 
+#include "common/Log.hpp"
 #include "fluid/fv/FvSolver.hpp"
 #include "fluid/fv/VtkWriter.hpp"
 #include "fluid/fv/post/Loads.hpp"
@@ -47,6 +48,12 @@ FvOutputs::FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& s
   fc.push_back("courant");
   flow_ = std::make_unique<common::CsvWriter>(dir / "flow.csv", fc);
   vtk_ = std::make_unique<VtkWriter>(dir / "vtk", "fluid");
+  if (!settings_.pressureDifferences.empty()) {
+    differences_.emplace(settings_.pressureDifferences, solver);
+    std::vector<std::string> dc{"time"};
+    for (const auto& d : settings_.pressureDifferences) dc.push_back(d.body + "_" + d.name + "_dp");
+    differenceFile_ = std::make_unique<common::CsvWriter>(dir / "pressure_difference.csv", dc);
+  }
 }
 
 FvOutputs::~FvOutputs() = default;
@@ -86,10 +93,30 @@ void FvOutputs::writeRows(double t, const FvSolver& solver, double courant) {
   }
   frow.push_back(courant);
   flow_->row(frow);
+  if (differences_) {
+    std::vector<double> drow{t};
+    for (double dp : differences_->sample(solver)) drow.push_back(dp);
+    differenceFile_->row(drow);
+  }
 }
 
 void FvOutputs::writeVtk(double t, const FvSolver& solver) {
   vtk_->write(solver.mesh(), t, solver.velocity(), solver.pressure());
+}
+
+bool FvOutputs::writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before) {
+  const auto& now = solver.bodies();
+  const double tolerance = 1e-9; // [rad]: a stop at the angle counts as reaching it
+  for (double a : settings_.vtkAngles)
+    for (std::size_t b = 0; b < now.size() && b < before.size(); ++b)
+      if ((before[b] < a - tolerance && now[b].angle >= a - tolerance) ||
+          (before[b] > a + tolerance && now[b].angle <= a + tolerance)) {
+        common::logInfo("fv: VTK snapshot ", vtk_->count(), " at t = ", t, " s: body ", solver.settings().bodies[b].name,
+                        " passed ", a * 180.0 / std::numbers::pi, " deg");
+        writeVtk(t, solver);
+        return true;
+      }
+  return false;
 }
 
 void FvOutputs::writeRemesh(const RemeshRecord& r, const FvSolver& solver) {

@@ -1,8 +1,10 @@
 #pragma once
 /// \file FvOutputs.hpp
-/// The files a finite-volume run writes: forces.csv, probes.csv, flow.csv and VTK snapshots.
+/// The files a finite-volume run writes: forces.csv, probes.csv, flow.csv,
+/// pressure_difference.csv and VTK snapshots.
 
 #include "fluid/fv/FvSettings.hpp"
+#include "fluid/fv/post/PressureDifferences.hpp"
 #include "fluid/fv/post/Probes.hpp"
 
 #include "common/CsvWriter.hpp"
@@ -24,10 +26,14 @@ public:
   /// fsi::Error for a probe outside the mesh).
   FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& settings, const FvSolver& solver);
   ~FvOutputs();
-  /// Writes a row of forces.csv, probes.csv and flow.csv at time t [s]; `courant` of the last step.
+  /// Writes a row of forces.csv, probes.csv, flow.csv and pressure_difference.csv at time t [s];
+  /// `courant` of the last step.
   void writeRows(double t, const FvSolver& solver, double courant);
   /// Writes a VTK snapshot at time t [s].
   void writeVtk(double t, const FvSolver& solver);
+  /// Writes a VTK snapshot at time t [s] when a body passed one of `[fluid.output] vtk_angles_deg`
+  /// between the angles `before` and the solver's present ones [rad]; true when it wrote one.
+  bool writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before);
   /// Writes a row of remesh.csv for a remesh of the solver's mesh (done just before).
   void writeRemesh(const RemeshRecord& record, const FvSolver& solver);
   /// The VTK series written so far (null without VTK output).
@@ -39,7 +45,8 @@ private:
   std::optional<Probes> probes_;
   const Mesh* probedMesh_ = nullptr; ///< the mesh the probes were located in
   std::filesystem::path dir_;
-  std::unique_ptr<common::CsvWriter> forces_, probeFile_, flow_, remesh_;
+  std::optional<PressureDifferences> differences_;
+  std::unique_ptr<common::CsvWriter> forces_, probeFile_, flow_, remesh_, differenceFile_;
   std::unique_ptr<VtkWriter> vtk_;
 };
 

@@ -15,6 +15,7 @@ add_executable(test_fluid_fv
   RemeshTest.cpp
   CylinderTest.cpp
   LoadsTest.cpp
+  PressureDifferencesTest.cpp
   WomersleyTest.cpp
   ValveMeshTest.cpp
 )

@@ -179,6 +179,7 @@ std::filesystem::path makeAnnulusSlab(const std::filesystem::path& file, double 
 }
 
 std::filesystem::path makePlateMesh(const std::filesystem::path& dir, const std::map<std::string, double>& values) {
+  newModel("plate"); // the size limits an earlier mesh of the process set are not the script's
   writeMeshInput(readGmshInput(std::filesystem::path(FSI_FV_CASES_DIR) / "fsi_hinged_plate" / "plate.geo", values),
                  dir / "plate.fsimesh");
   return dir / "plate.fsimesh";

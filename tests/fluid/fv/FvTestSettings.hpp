@@ -4,6 +4,8 @@
 
 #include "fluid/fv/FvSettings.hpp"
 
+#include <numbers>
+
 namespace fsi::fluid::fv::test {
 
 /// Plane channel of height h between the walls "bottom" (y = 0) and "top" (y = h) of a box mesh:
@@ -24,6 +26,31 @@ inline FvSettings channelSettings(double h, double mu, double umax) {
   PatchSpec symmetry;
   symmetry.type = PatchType::Symmetry;
   s.patches = {{"left", inlet}, {"right", outlet}, {"bottom", {}}, {"top", {}}, {"back", symmetry}, {"front", symmetry}};
+  return s;
+}
+
+/// The hinged-plate slab of plate.geo: inflow of `speed` [m/s] on "inlet", pressure outlet,
+/// walls, empty front and back; the body "plate" on its patch, hinged on the z axis, positive
+/// angles turning it from +y toward +x, at 30 deg in the mesh; the mesh follows by smoothing.
+inline FvSettings plateSlabSettings(double speed) {
+  FvSettings s;
+  s.density = 1060.0;
+  s.viscosity = 3.7e-3;
+  PatchSpec inlet;
+  inlet.type = PatchType::VelocityInlet;
+  inlet.speed = speed;
+  PatchSpec outlet;
+  outlet.type = PatchType::PressureOutlet;
+  PatchSpec empty;
+  empty.type = PatchType::Empty;
+  s.patches = {{"inlet", inlet}, {"outlet", outlet}, {"walls", {}}, {"plate", {}}, {"front", empty}, {"back", empty}};
+  BodySpec plate;
+  plate.name = "plate";
+  plate.patch = "plate";
+  plate.axis.direction = Vec3(0, 0, -1);
+  plate.meshAngle = 30.0 * std::numbers::pi / 180.0;
+  s.bodies = {plate};
+  s.motion.method = "smoothing";
   return s;
 }
 

@@ -153,12 +153,25 @@ int dataRows(const std::filesystem::path& csv) {
 
 } // namespace
 
-// A prescribed harmonic motion runs stand-alone; the moment follows the plate.
+// A prescribed harmonic motion runs stand-alone; the moment follows the plate. The plate turns
+// from 30 to 35 deg: a VTK snapshot as it passes 32 and 34 deg (not 40), and the last one; the
+// pressure difference at its tip is written every step.
 TEST(FvModel, PrescribedMotionStandalone) {
   const auto mesh = coarsePlate("model_prescribed");
   const auto out = mesh.parent_path() / "out";
-  EXPECT_EQ(standaloneError(plateCase(mesh, "amplitude_deg = 5.0\nfrequency = 125.0\n"), out), "");
+  const std::string outputs = "[fluid.output]\nvtk_angles_deg = [32.0, 34.0, 40.0]\n"
+                              "[fluid.bodies.plate.pressure_difference.tip]\npoint = [4e-3, 6.9282e-3, 0.5e-3]\n"
+                              "outer_normal = [0.866025, -0.5, 0.0]\nradius = 0.8e-3\n";
+  EXPECT_EQ(standaloneError(plateCase(mesh, "amplitude_deg = 5.0\nfrequency = 125.0\n", outputs), out), "");
   EXPECT_EQ(dataRows(out / "forces.csv"), 20);
+  EXPECT_EQ(dataRows(out / "pressure_difference.csv"), 20);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(std::filesystem::exists(out / "vtk" / ("fluid_" + std::to_string(i) + ".vtu")));
+  EXPECT_FALSE(std::filesystem::exists(out / "vtk" / "fluid_3.vtu"));
+  std::ifstream in(out / "pressure_difference.csv");
+  std::string header, row;
+  std::getline(in, header);
+  EXPECT_EQ(header, "time,plate_tip_dp");
+  while (std::getline(in, row)) EXPECT_EQ(row.find("nan"), std::string::npos) << row;
 }
 
 // Bad motion input is refused before the first step, naming the key and what is accepted.

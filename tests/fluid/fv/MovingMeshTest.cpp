@@ -82,24 +82,7 @@ TEST(FvMovingMesh, SteadyChannelFlowStaysSteadyAsTheMeshMovesAcrossIt) {
 namespace {
 
 FvSettings plateSettings(const std::string& pressureSolver) {
-  FvSettings s;
-  s.density = 1060.0;
-  s.viscosity = 3.7e-3;
-  PatchSpec inlet;
-  inlet.type = PatchType::VelocityInlet;
-  inlet.speed = 0.1;
-  PatchSpec outlet;
-  outlet.type = PatchType::PressureOutlet;
-  PatchSpec empty;
-  empty.type = PatchType::Empty;
-  s.patches = {{"inlet", inlet}, {"outlet", outlet}, {"walls", {}}, {"plate", {}}, {"front", empty}, {"back", empty}};
-  BodySpec plate;
-  plate.name = "plate";
-  plate.patch = "plate";
-  plate.axis.direction = Vec3(0, 0, -1);
-  plate.meshAngle = 30.0 * std::numbers::pi / 180.0;
-  s.bodies = {plate};
-  s.motion.method = "smoothing";
+  FvSettings s = test::plateSlabSettings(0.1);
   s.pressureSolver = pressureSolver;
   s.pressureTolerance = 1e-10;
   return s;
