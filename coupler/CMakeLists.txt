@@ -9,11 +9,11 @@ add_library(fsi_coupler STATIC
   DdsSolverLink.cpp
   History.cpp
   IqnIlsAcceleration.cpp
-  LocalSolverLink.cpp
   StrongCouplingScheme.cpp
   WeakCouplingScheme.cpp)
 target_include_directories(fsi_coupler PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(fsi_coupler PUBLIC fsi_app fsi_structure fsi_fluid Eigen3::Eigen)
+target_link_libraries(fsi_coupler PUBLIC fsi_app Eigen3::Eigen)
+add_subdirectory(local)
 
 add_executable(fsi-coupler main.cpp)
-target_link_libraries(fsi-coupler PRIVATE fsi_coupler)
+target_link_libraries(fsi-coupler PRIVATE fsi_coupler fsi_structure) # structure: the bodies' inertias

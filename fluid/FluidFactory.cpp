@@ -39,4 +39,10 @@ std::unique_ptr<FluidModel> makeFluidModel(const common::Config& config, const s
   return makeFvFluidModel(config, outputDir);
 }
 
+std::vector<std::string> checkFluidCase(const common::Config& config) {
+  const std::string model = config.text("fluid.model", std::nullopt, {"fv", "lumped", "prescribed"});
+  if (model == "fv") return checkFvCase(config);
+  return makeFluidModel(config, {})->bodyNames(); // the 0-D models are built at once
+}
+
 } // namespace fsi::fluid

@@ -57,4 +57,9 @@ public:  /// Solves [t, t + dt] with the bodies moving to `bodies` at t + dt; re
 /// `outputDir` is where the model may write its own files (empty: none).
 std::unique_ptr<FluidModel> makeFluidModel(const common::Config& config, const std::filesystem::path& outputDir);
 
+/// Checks every `[fluid]` key as makeFluidModel does, without building the finite-volume model
+/// or meshing its geometry (see checkFvCase); returns the bodies the model computes loads for
+/// (empty: any body it is given).
+std::vector<std::string> checkFluidCase(const common::Config& config);
+
 } // namespace fsi::fluid

@@ -182,8 +182,8 @@ std::string nameList(std::vector<std::string> names) {
 
 /// The structure and the fluid must know the same bodies (a fluid that serves any body, such as
 /// the lumped model, fits every structure).
-void checkBodies(const common::Config& config, const structure::StructureModel& s, const fluid::FluidModel& f) {
-  auto fluidBodies = f.bodyNames(), structureBodies = s.bodyNames();
+void checkBodies(const common::Config& config, const structure::StructureModel& s, std::vector<std::string> fluidBodies) {
+  auto structureBodies = s.bodyNames();
   const std::string model = config.text("fluid.model", std::nullopt);
   if (model == "fv" && fluidBodies.empty())
     throw Error(common::concat(
@@ -271,10 +271,10 @@ int launch(int argc, char** argv) {
   const auto config = common::Config::load(o.caseFile, o.overrides);
   const auto run = common::readRunSettings(config, o.outputDir);
   const auto structure = structure::makeStructureModel(config);
-  const auto fluid = fluid::makeFluidModel(config, {});
+  auto fluidBodies = fluid::checkFluidCase(config); // the fluid model is built (and meshed) by fsi-fluid alone
   coupler::readCouplingSettings(config);
   config.rejectUnknown();
-  checkBodies(config, *structure, *fluid);
+  checkBodies(config, *structure, std::move(fluidBodies));
   checkInputsOutside(config, run.outputDir, !o.outputDir.empty());
   if (!o.securityDir.empty())
     for (const char* name : {"fsi-structure", "fsi-fluid", "fsi-coupler"})

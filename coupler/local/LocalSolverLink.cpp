@@ -1,4 +1,4 @@
-#include "coupler/LocalSolverLink.hpp"
+#include "coupler/local/LocalSolverLink.hpp"
 
 #include "common/app/RunCheckpoint.hpp"
 #include "common/checkpoint/ByteReader.hpp"

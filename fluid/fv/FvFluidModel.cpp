@@ -18,6 +18,7 @@
 #include <fstream>
 #include <malloc.h>
 #include <map>
+#include <numbers>
 #include <optional>
 #include <string>
 
@@ -40,18 +41,23 @@ std::string memoryUse() {
   return mib(rss) + " MiB resident (peak " + mib(hwm) + " MiB)";
 }
 
+/// The numbers the mesh is made with at start-up: a geometry script with the bodies' angles as
+/// parameters is meshed at their mesh angles.
+fv::GeometryParameters startParameters(const fv::FvSettings& settings, const fv::FvOutputSettings& output) {
+  fv::GeometryParameters parameters = output.meshParameters;
+  if (output.mesh.extension() == ".geo")
+    for (const auto& b : settings.bodies)
+      if (!b.angleParameter.empty()) parameters[b.angleParameter] = b.meshAngle * 180.0 / std::numbers::pi;
+  return parameters;
+}
+
 /// FluidModel implementation on top of fv::FvSolver.
 class FvFluidModel final : public FluidModel {
 public:
   FvFluidModel(const common::Config& config, const std::filesystem::path& outputDir) {
     fv::FvSettings settings;
     fv::readFvSettings(config, settings, output_);
-    // a geometry script with the bodies' angles as parameters is meshed at their mesh angles
-    fv::GeometryParameters parameters = output_.meshParameters;
-    if (output_.mesh.extension() == ".geo")
-      for (const auto& b : settings.bodies)
-        if (!b.angleParameter.empty()) parameters[b.angleParameter] = b.meshAngle * 180.0 / 3.14159265358979323846;
-    auto mesh = std::make_unique<fv::Mesh>(fv::loadMesh(output_.mesh, parameters));
+    auto mesh = std::make_unique<fv::Mesh>(fv::loadMesh(output_.mesh, startParameters(settings, output_)));
     fv::checkAgainstMesh(settings, output_, *mesh);
     const auto& q = mesh->quality();
     common::logInfo("fv: mesh ", output_.mesh.filename().string(), ": ", mesh->nCells(), " cells, ", mesh->nFaces(),
@@ -103,6 +109,8 @@ public:
     // derivative over that jump would overshoot (a stopped leaflet pulled off its stop), so the
     // window after it takes a first-order step (the same for every iterate of the window)
     if (stopChanged_) solver_->restartTimeScheme();
+    windowStart_.clear();
+    for (const auto& b : solver_->bodies()) windowStart_.push_back(b.angle);
     if (!specs.empty()) moveBodies(bodyStates(bodies), dt);
     last_ = solver_->step(dt);
     lastKinematics_ = bodies;
@@ -135,7 +143,9 @@ public:
     }
     if (!outputs_) return;
     if (accepted_ % output_.forcesInterval == 0) outputs_->writeRows(t, *solver_, last_.courant);
-    if (output_.vtkInterval > 0 && accepted_ % output_.vtkInterval == 0) outputs_->writeVtk(t, *solver_);
+    const bool atInterval = output_.vtkInterval > 0 && accepted_ % output_.vtkInterval == 0;
+    if (atInterval) outputs_->writeVtk(t, *solver_);
+    else outputs_->writeVtkAtAngles(t, *solver_, windowStart_);
   }
 
   void finish() override {
@@ -227,6 +237,7 @@ private:
   fv::StepReport last_;
   long accepted_ = 0;
   std::vector<transport::BodyKinematics> lastKinematics_; ///< of the last advance
+  std::vector<double> windowStart_;                       ///< the bodies' angles at the last advance's start [rad]
   std::map<std::string, bool> atStop_;                    ///< each body's stop state at the last accepted window's end
   bool stopChanged_ = false;                              ///< a stop was reached or left in the last accepted window
 };
@@ -236,6 +247,22 @@ private:
 std::unique_ptr<FluidModel> makeFvFluidModel(const common::Config& config, const std::filesystem::path& outputDir) {
   config.text("fluid.model", "fv", {"fv"});
   return std::make_unique<FvFluidModel>(config, outputDir);
+}
+
+std::vector<std::string> checkFvCase(const common::Config& config) {
+  config.text("fluid.model", "fv", {"fv"});
+  fv::FvSettings settings;
+  fv::FvOutputSettings output;
+  fv::readFvSettings(config, settings, output);
+  const auto names = fv::meshPatchNames(output.mesh, startParameters(settings, output));
+  try {
+    fv::checkAgainstPatches(settings, output, names);
+  } catch (const Error& e) {
+    throw Error(common::concat(config.file().string(), ": ", e.what()));
+  }
+  std::vector<std::string> bodies;
+  for (const auto& b : settings.bodies) bodies.push_back(b.name);
+  return bodies;
 }
 
 int runFvStandalone(const common::Config& config, const std::filesystem::path& outputDir, const BodyStops& stops) {

@@ -9,6 +9,7 @@
 #include <map>
 #include <string>
 #include <utility>
+#include <vector>
 #include <memory>
 
 namespace fsi::common {
@@ -21,6 +22,13 @@ namespace fsi::fluid {
 /// checks it against the patches. Throws one fsi::Error before any step on a bad case.
 /// `outputDir` receives forces.csv, probes.csv, flow.csv and VTK files (empty: no files).
 std::unique_ptr<FluidModel> makeFvFluidModel(const common::Config& config, const std::filesystem::path& outputDir);
+
+/// Checks a case of model "fv" without building the model: every `[fluid]` key, and the patch
+/// names of the mesh (a geometry script evaluated at the bodies' mesh angles, not meshed) against
+/// the patch conditions, bodies and monitored patches. Returns the bodies' names; throws
+/// fsi::Error as makeFvFluidModel would. What needs the cells (probes, slab planes) is checked
+/// when the model is built.
+std::vector<std::string> checkFvCase(const common::Config& config);
 
 /// Angle range a body may take [rad] (its stops), by body name.
 using BodyStops = std::map<std::string, std::pair<double, double>>;

@@ -171,9 +171,12 @@ MeshInput meshInputFromGmshModel() {
                    std::move(patchNames), std::move(zones), std::move(zoneNames)};
 }
 
-MeshInput readGmshInput(const std::filesystem::path& file, const GeometryParameters& parameters) {
+namespace {
+
+/// Reads `file` into a cleared gmsh model: a .msh file, or a .geo script evaluated with
+/// `parameters` (and meshed in 3-D when `mesh`). Throws fsi::Error naming the file.
+void openGmshFile(const std::filesystem::path& file, const GeometryParameters& parameters, bool mesh) {
   FSI_CHECK(std::filesystem::is_regular_file(file), "mesh file ", file.string(), " does not exist");
-  const GmshSerialScope serial; // reproducible meshing; the solver's threads come back at return
   gmsh::clear();
   const bool geometry = file.extension() == ".geo";
   FSI_CHECK(parameters.empty() || geometry, file.string(), ": parameters apply to .geo geometry scripts only");
@@ -195,13 +198,21 @@ MeshInput readGmshInput(const std::filesystem::path& file, const GeometryParamet
                   "' (DefineConstant[ ", name, " = {default, Name \"", name, "\"} ])");
       }
       // A geometry script: generate the 3-D mesh in memory (as `gmsh -3`), nothing is written.
-      gmsh::model::mesh::generate(3);
+      if (mesh) gmsh::model::mesh::generate(3);
     }
   } catch (...) {
     const std::string why = gmshError(std::current_exception());
     gmsh::clear();
-    FSI_CHECK(false, "cannot ", geometry ? "mesh geometry file " : "read mesh file ", file.string(), ": gmsh: ", why);
+    FSI_CHECK(false, "cannot ", geometry ? (mesh ? "mesh geometry file " : "evaluate geometry file ") : "read mesh file ",
+              file.string(), ": gmsh: ", why);
   }
+}
+
+} // namespace
+
+MeshInput readGmshInput(const std::filesystem::path& file, const GeometryParameters& parameters) {
+  const GmshSerialScope serial; // reproducible meshing; the solver's threads come back at return
+  openGmshFile(file, parameters, true);
   try {
     return meshInputFromGmshModel();
   } catch (const fsi::Error& e) {
@@ -212,6 +223,18 @@ MeshInput readGmshInput(const std::filesystem::path& file, const GeometryParamet
     gmsh::clear();
     throw fsi::Error(file.string() + ": gmsh: " + why);
   }
+}
+
+std::vector<std::string> readGmshPatchNames(const std::filesystem::path& file, const GeometryParameters& parameters) {
+  const GmshSerialScope serial;
+  openGmshFile(file, parameters, false);
+  std::vector<std::string> names;
+  gmsh::vectorpair groups;
+  gmsh::model::getPhysicalGroups(groups, 2);
+  for (const auto& [dim, tag] : groups) names.push_back(physicalName(dim, tag));
+  gmsh::clear();
+  FSI_CHECK(!names.empty(), file.string(), ": no 2-D physical groups naming the boundary patches");
+  return names;
 }
 
 Mesh readGmshMesh(const std::filesystem::path& file) {

@@ -41,6 +41,10 @@ MeshInput meshInputFromGmshModel();
 /// missing, unreadable or has no usable cells/patches, or a parameter is not one of the script's.
 MeshInput readGmshInput(const std::filesystem::path& file, const GeometryParameters& parameters = {});
 
+/// Names of the 2-D physical groups (the patches) of a .msh file or a .geo script, the script
+/// evaluated with `parameters` but not meshed; errors as readGmshInput.
+std::vector<std::string> readGmshPatchNames(const std::filesystem::path& file, const GeometryParameters& parameters = {});
+
 /// readGmshInput, then the mesh built from it (errors name the file).
 Mesh readGmshMesh(const std::filesystem::path& file);
 

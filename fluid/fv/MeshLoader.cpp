@@ -27,8 +27,10 @@ std::filesystem::path meshTool() {
   return ec ? std::filesystem::path("fsi-mesh") : self.parent_path() / "fsi-mesh";
 }
 
-/// Runs `fsi-mesh [--set name=value]... file out`; throws fsi::Error with its message when it fails.
-void convert(const std::filesystem::path& file, const std::filesystem::path& out, const GeometryParameters& parameters) {
+/// Runs `fsi-mesh [options] [--set name=value]... file [out]`; returns its output; throws
+/// fsi::Error with its message when it fails.
+std::string runMeshTool(const std::vector<std::string>& options, const std::filesystem::path& file,
+                        const std::filesystem::path& out, const GeometryParameters& parameters) {
   const auto tool = meshTool();
   FSI_CHECK(std::filesystem::is_regular_file(tool), "mesh converter ", tool.string(),
             " not found (build the fsi-mesh target, or set FSI_MESH_TOOL)");
@@ -42,6 +44,7 @@ void convert(const std::filesystem::path& file, const std::filesystem::path& out
   posix_spawn_file_actions_addclose(&actions, err[0]);
   posix_spawn_file_actions_addclose(&actions, err[1]);
   std::vector<std::string> args{tool.string()};
+  args.insert(args.end(), options.begin(), options.end());
   for (const auto& [name, value] : parameters) {
     std::ostringstream v;
     v.precision(17);
@@ -50,7 +53,7 @@ void convert(const std::filesystem::path& file, const std::filesystem::path& out
     args.push_back(v.str());
   }
   args.push_back(file.string());
-  args.push_back(out.string());
+  if (!out.empty()) args.push_back(out.string());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -77,7 +80,7 @@ void convert(const std::filesystem::path& file, const std::filesystem::path& out
   }
   FSI_CHECK(waited == pid, "cannot wait for ", toolStr, ": ", std::strerror(errno));
   while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
-  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return;
+  if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return text;
   if (WIFSIGNALED(status))
     text = common::concat("the converter ", toolStr, " crashed (signal ", WTERMSIG(status), ", ", strsignal(WTERMSIG(status)),
                           ") reading ", file.string(), ": gmsh's reader fails on some malformed files; check the file",
@@ -110,31 +113,51 @@ private:
   std::filesystem::path path_;
 };
 
-} // namespace
+/// `what`, prefixed with the file's name unless it names it already (every message names the file once).
+std::string named(const std::filesystem::path& file, const std::string& what) {
+  return what.find(file.string()) == std::string::npos ? file.string() + ": " + what : what;
+}
 
-Mesh loadMesh(const std::filesystem::path& file, const GeometryParameters& parameters) {
+void checkMeshFile(const std::filesystem::path& file, const GeometryParameters& parameters) {
   FSI_CHECK(std::filesystem::is_regular_file(file), "mesh file ", file.string(), " does not exist");
   FSI_CHECK(parameters.empty() || file.extension() == ".geo", file.string(),
             ": geometry parameters apply to .geo scripts only");
-  auto named = [&](const std::string& what) { // every message names the input file once
-    return what.find(file.string()) == std::string::npos ? file.string() + ": " + what : what;
-  };
+}
+
+} // namespace
+
+Mesh loadMesh(const std::filesystem::path& file, const GeometryParameters& parameters) {
+  checkMeshFile(file, parameters);
   MeshInput input;
   try {
     if (file.extension() == ".fsimesh") {
       input = readMeshInput(file);
     } else {
       const TemporaryFile out;
-      convert(file, out.path(), parameters);
+      runMeshTool({}, file, out.path(), parameters);
       input = readMeshInput(out.path());
     }
   } catch (const fsi::Error& e) {
-    throw fsi::Error(named(e.what()));
+    throw fsi::Error(named(file, e.what()));
   }
   try {
     return buildMesh(std::move(input));
   } catch (const fsi::Error& e) {
-    throw fsi::Error(named(e.what()));
+    throw fsi::Error(named(file, e.what()));
+  }
+}
+
+std::vector<std::string> meshPatchNames(const std::filesystem::path& file, const GeometryParameters& parameters) {
+  checkMeshFile(file, parameters);
+  try {
+    if (file.extension() == ".fsimesh") return readMeshInput(file).patchNames;
+    std::istringstream lines(runMeshTool({"--patches"}, file, {}, parameters));
+    std::vector<std::string> names;
+    for (std::string line; std::getline(lines, line);)
+      if (line.rfind("patch ", 0) == 0) names.push_back(line.substr(6));
+    return names;
+  } catch (const fsi::Error& e) {
+    throw fsi::Error(named(file, e.what()));
   }
 }
 

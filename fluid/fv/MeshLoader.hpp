@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <vector>
 
 namespace fsi::fluid::fv {
 
@@ -18,5 +19,9 @@ namespace fsi::fluid::fv {
 /// to the running executable unless FSI_MESH_TOOL names it. Throws fsi::Error (naming the file
 /// and carrying the converter's message) for any failure.
 Mesh loadMesh(const std::filesystem::path& file, const GeometryParameters& parameters = {});
+
+/// The patch names of the mesh `file` would give, without meshing a .geo script (`fsi-mesh
+/// --patches`, which evaluates it with `parameters`); errors as loadMesh.
+std::vector<std::string> meshPatchNames(const std::filesystem::path& file, const GeometryParameters& parameters = {});
 
 } // namespace fsi::fluid::fv

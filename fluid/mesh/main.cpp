@@ -5,6 +5,8 @@
 /// `--set name=value` sets a number of the script (a gmsh `DefineConstant` ONELAB parameter, as
 /// `gmsh -setnumber name value`) before it is meshed. `--check` also builds the finite-volume
 /// mesh and prints its size and quality (non-orthogonality, skewness, volumes) on standard output.
+/// `--patches` prints the patch names ("patch <name>", one per line) without meshing a script,
+/// for checking a case before a run.
 
 #include "common/Error.hpp"
 #include "fluid/fv/GmshReader.hpp"
@@ -24,10 +26,12 @@ namespace {
 int usage() {
   std::fprintf(stderr,
                "usage: fsi-mesh [--check] [--set name=value]... <mesh.msh | geometry.geo> <output.fsimesh>\n"
+               "       fsi-mesh --patches [--set name=value]... <mesh.msh | geometry.geo>\n"
                "  converts a gmsh mesh (3-D linear cells; 2-D physical groups name the patches)\n"
                "  --set name=value  sets the number `name` of a .geo script (a DefineConstant\n"
                "                    parameter, as gmsh -setnumber) before meshing\n"
-               "  --check           prints the cells, faces and quality of the finite-volume mesh\n");
+               "  --check           prints the cells, faces and quality of the finite-volume mesh\n"
+               "  --patches         prints the patch names, one per line, without meshing a script\n");
   return 2;
 }
 
@@ -71,12 +75,14 @@ void printQuality(const fsi::fluid::fv::MeshInput& input, const std::string& nam
 int main(int argc, char** argv) {
   std::vector<std::string> files;
   std::vector<std::pair<std::string, double>> settings;
-  bool check = false;
+  bool check = false, patches = false;
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string arg = argv[i];
       if (arg == "--check") {
         check = true;
+      } else if (arg == "--patches") {
+        patches = true;
       } else if (arg == "--set") {
         if (i + 1 >= argc) return usage();
         settings.push_back(parseSetting(argv[++i]));
@@ -88,12 +94,17 @@ int main(int argc, char** argv) {
         files.push_back(arg);
       }
     }
-    if (files.size() != 2) return usage();
+    if (files.size() != (patches ? 1u : 2u) || (patches && check)) return usage();
     const bool geometry = files[0].size() > 4 && files[0].compare(files[0].size() - 4, 4, ".geo") == 0;
     FSI_CHECK(settings.empty() || geometry, "fsi-mesh: --set applies to .geo geometry scripts only, not to ",
               files[0]);
     fsi::fluid::fv::GeometryParameters parameters;
     for (const auto& [name, value] : settings) parameters[name] = value;
+    if (patches) {
+      for (const auto& name : fsi::fluid::fv::readGmshPatchNames(files[0], parameters))
+        std::printf("patch %s\n", name.c_str());
+      return 0;
+    }
     const fsi::fluid::fv::MeshInput input = fsi::fluid::fv::readGmshInput(files[0], parameters);
     fsi::fluid::fv::writeMeshInput(input, files[1]);
     if (check) printQuality(input, files[0]);

@@ -1,3 +1,3 @@
 add_executable(test_coupler AccelerationTest.cpp CheckpointTest.cpp CouplingSchemeTest.cpp)
-target_link_libraries(test_coupler PRIVATE fsi_coupler GTest::gtest_main)
+target_link_libraries(test_coupler PRIVATE fsi_coupler_local GTest::gtest_main)
 gtest_discover_tests(test_coupler DISCOVERY_TIMEOUT 30)

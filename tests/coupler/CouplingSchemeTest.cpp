@@ -4,7 +4,7 @@
 #include "coupler/CouplingRun.hpp"
 #include "coupler/CouplingScheme.hpp"
 #include "coupler/CouplingSettings.hpp"
-#include "coupler/LocalSolverLink.hpp"
+#include "coupler/local/LocalSolverLink.hpp"
 #include "fluid/FluidModel.hpp"
 #include "structure/StructureModel.hpp"
 

@@ -9,17 +9,37 @@
 # iterates alternate in sign from window to window. The strong scheme may leave window 0
 # unconverged (on_max_iterations = "continue"): there the moment is near 0 and the leaflets leave
 # and touch the closed stop from one iteration to the next; every later window must converge.
+# The launcher checks the case without meshing it; the edges' pressure differences are written.
 # The same for the tilting-disc section (cases/tilting_disc_2d): the valve swapped by the case.
 source "$(dirname "$0")/lib.sh"
 case_dir="$FSI_SOURCE/cases/sjm27_2d"
 start=(--set fluid.mesh_parameters.mesh_level=0 --set time.end=0.002
        --set fluid.patches.inlet.pressure_table="$FSI_SOURCE/tests/e2e/cases/valve_step_pressure.csv")
+# every call of the mesh tool is logged: the launcher's check evaluates the script for its patch
+# names (fsi-mesh --patches) and does not mesh it; fsi-fluid meshes it once at start-up
+printf '#!/bin/sh\necho "$*" >> "%s"\nexec "%s" "$@"\n' "$work/mesh-calls.txt" "$FSI_BIN/fsi-mesh" > "$work/mesh-tool"
+chmod +x "$work/mesh-tool"
+export FSI_MESH_TOOL="$work/mesh-tool"
+run "$case_dir" --check "${start[@]}" > "$work/check.txt" 2>&1 || { cat "$work/check.txt"; fail "--check failed"; }
+[ "$(grep -c -- --patches "$work/mesh-calls.txt")" -eq 1 ] && [ "$(grep -vc -- --patches "$work/mesh-calls.txt")" -eq 0 ] ||
+  { cat "$work/mesh-calls.txt"; fail "the launcher's check did not ask for the patch names alone"; }
+pass "fsi-run --check reads the patch names without meshing ($(tail -1 "$work/check.txt"))"
+run "$case_dir" --check "${start[@]}" --set fluid.bodies.left.patch=leaflet_middle > "$work/check.txt" 2>&1 &&
+  fail "--check accepted a body patch the mesh lacks"
+grep -q "leaflet_middle" "$work/check.txt" || { cat "$work/check.txt"; fail "the check did not name the missing patch"; }
+pass "a body patch the geometry does not have is refused by the check"
 for scheme in weak strong; do
+  : > "$work/mesh-calls.txt"
   run "$case_dir" --out "$work/$scheme" "${start[@]}" --set coupling.scheme=$scheme --set structure.gamma=0.6 \
       --set coupling.on_max_iterations=continue > "$work/$scheme.txt" 2>&1 ||
     { tail -20 "$work/$scheme.txt"; tail -n 5 "$work/$scheme"/*.log; fail "$scheme run failed"; }
-  pass "$scheme run finished"
+  remeshes=0
+  [ -f "$work/$scheme/remesh.csv" ] && remeshes=$(rows "$work/$scheme/remesh.csv")
+  meshings=$(grep -vc -- --patches "$work/mesh-calls.txt" || true)
+  [ "$meshings" -eq $((1 + remeshes)) ] || { cat "$work/mesh-calls.txt"; fail "$scheme: the geometry was meshed $meshings times"; }
+  pass "$scheme run finished, the geometry meshed $meshings time(s): at start-up and at each of $remeshes remeshes"
 done
+unset FSI_MESH_TOOL
 "$FSI_SOURCE/scripts/plot-run" "$work/weak" > "$work/plot.txt" 2>&1 || { cat "$work/plot.txt"; fail "plot-run failed"; }
 for f in angle omega moment flow pressure_drop; do
   [ -s "$work/weak/plots/$f.png" ] || fail "plot-run wrote no $f.png"
@@ -44,6 +64,15 @@ for n in ("weak", "strong"):
     if not left > 24.01: print(f"{n}: the left leaflet did not leave the closed stop ({left} deg)"); ok = False
     if abs(left - right) > 1e-2 * (left - 24.0): print(f"{n}: leaflets differ by {left - right} deg"); ok = False
     if not q > 0.0: print(f"{n}: no forward flow ({q} ml/s)"); ok = False
+    # the study's Fig. 9: outer (inflow-side) minus inner surface pressure at the edges' mid-points
+    dp = list(csv.DictReader(open(f"{work}/{n}/pressure_difference.csv")))[-1]
+    lead, trail = float(dp["left_leading_dp"]), float(dp["left_trailing_dp"])
+    print(f"{n}: leading / trailing edge pressure difference {lead:.1f} / {trail:.1f} Pa (right "
+          f"{float(dp['right_leading_dp']):.1f} / {float(dp['right_trailing_dp']):.1f} Pa)")
+    # the closed valve holds the drop at the central edge; at the rim the clearance flow evens it
+    if not (0.0 < lead < 500.0 and abs(trail) < 0.1 * lead): print(f"{n}: edge pressure differences out of range"); ok = False
+    if abs(lead - float(dp["right_leading_dp"])) > 0.01 * lead or abs(trail - float(dp["right_trailing_dp"])) > 0.01 * lead:
+        print(f"{n}: the edges' pressure differences differ left/right"); ok = False
     unconverged = [int(r["window"]) for r in rows if r["converged"] != "1"]
     if unconverged not in ([], [0]): print(f"{n}: windows {unconverged} did not converge"); ok = False
 # weak coupling's acceleration lags by its relaxation (time constant dt / w = 2 ms, the run's length)

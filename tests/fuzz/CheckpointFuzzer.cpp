@@ -10,7 +10,7 @@
 #include "common/checkpoint/ByteReader.hpp"
 #include "common/checkpoint/CheckpointPart.hpp"
 #include "coupler/CouplingScheme.hpp"
-#include "coupler/LocalSolverLink.hpp"
+#include "coupler/local/LocalSolverLink.hpp"
 #include "fluid/FluidModel.hpp"
 #include "structure/StructureModel.hpp"
 
