@@ -56,6 +56,7 @@ PatchSpec readPatch(const Config& c, const std::string& base) {
     }
   } else if (type == "pressure_inlet" || type == "pressure_outlet") {
     bc.type = type == "pressure_inlet" ? PatchType::PressureInlet : PatchType::PressureOutlet;
+    bc.totalPressure = c.text(base + ".pressure_kind", "static", {"static", "total"}) == "total";
     if (c.has(base + ".pressure_table")) {
       bc.pressureTable = std::make_shared<common::TimeTable>(common::TimeTable::read(
           c.existingFile(base + ".pressure_table"), c.boolean(base + ".table_periodic", false)));

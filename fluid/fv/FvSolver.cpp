@@ -166,7 +166,7 @@ void FvSolver::buildConditions() {
       bodyWalls_[bodyOfPatch[pi]] = wall.get();
       conditions_.push_back(std::move(wall));
     } else {
-      conditions_.push_back(makePatchCondition(spec));
+      conditions_.push_back(makePatchCondition(spec, settings_.density));
     }
     if (spec.fixesPressure() && patch.size > 0) hasFixedPressure_ = true;
     if (spec.type == PatchType::Empty) {
@@ -293,8 +293,9 @@ void FvSolver::updatePressureGradient(double t) {
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     const Patch& pa = m.patches()[pi];
     const PatchCondition& bc = *conditions_[pi];
-    const double pFixed = bc.fixesPressure() ? bc.pressure(t) : 0.0;
-    for (int f = pa.start; f < pa.end(); ++f) pb_[f - nif] = bc.fixesPressure() ? pFixed : s_.p[own[f]];
+    for (int f = pa.start; f < pa.end(); ++f)
+      pb_[f - nif] = bc.fixesPressure() ? bc.facePressure(boundaryFace(f, 0.0), ub_.row(f - nif).transpose(), t)
+                                        : s_.p[own[f]];
   }
   gradP_ = (*gradient_)(s_.p, pb_, wallPressure);
   // face pressures (loads, patch means): extrapolated from the cell with the gradient of the
@@ -655,8 +656,10 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     if (!conditions_[pi]->fixesPressure()) continue;
     const Patch& pa = m.patches()[pi];
-    const double pNew = conditions_[pi]->pressure(t1);
-    for (int f = pa.start; f < pa.end(); ++f) psiFixed[f - nif] = tau / settings_.density * (pNew - pb_[f - nif]);
+    for (int f = pa.start; f < pa.end(); ++f) {
+      const double pNew = conditions_[pi]->facePressure(boundaryFace(f, 0.0), ub_.row(f - nif).transpose(), t1);
+      psiFixed[f - nif] = tau / settings_.density * (pNew - pb_[f - nif]);
+    }
   }
   Eigen::VectorXd kflux = Eigen::VectorXd::Zero(m.nFaces());
   GradField gpsi;

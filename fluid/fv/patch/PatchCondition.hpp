@@ -43,6 +43,8 @@ public:
   virtual bool nodesSlide() const { return false; }
   /// Imposed pressure at time t [Pa] (fixesPressure() only).
   virtual double pressure(double /*t*/) const { return 0.0; }
+  /// Imposed pressure on a face whose velocity is ub, at time t [Pa] (fixesPressure() only).
+  virtual double facePressure(const BoundaryFace& /*face*/, const Vec3& /*ub*/, double t) const { return pressure(t); }
   /// Face velocity [m/s] at time t given the owner cell's velocity uP: the imposed velocity, or
   /// the one the condition derives from uP.
   virtual Vec3 velocity(const BoundaryFace& face, const Vec3& uP, double t) const = 0;

@@ -8,12 +8,12 @@
 
 namespace fsi::fluid::fv {
 
-std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec) {
+std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec, double density) {
   switch (spec.type) {
   case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity);
   case PatchType::VelocityInlet: return std::make_unique<VelocityInletCondition>(spec);
   case PatchType::PressureInlet:
-  case PatchType::PressureOutlet: return std::make_unique<PressureCondition>(spec);
+  case PatchType::PressureOutlet: return std::make_unique<PressureCondition>(spec, density);
   case PatchType::Symmetry: return std::make_unique<SymmetryCondition>();
   case PatchType::Empty: return std::make_unique<EmptyCondition>();
   }

@@ -9,6 +9,7 @@
 namespace fsi::fluid::fv {
 
 /// The condition of `spec` (the valid type names are those of patchTypeName()).
-std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec);
+/// `density` [kg/m^3] is the fluid's (for a total pressure).
+std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec, double density);
 
 } // namespace fsi::fluid::fv

@@ -39,6 +39,7 @@ struct PatchSpec {
   double pressureAmplitude = 0.0;                   ///< harmonic part: + amplitude cos(omega t + phase) [Pa]
   double angularFrequency = 0.0;                    ///< omega of the harmonic part [rad/s]
   double phase = 0.0;                               ///< phase of the harmonic part [rad]
+  bool totalPressure = false;                       ///< pressure patch: the pressure is the total pressure where the flow enters
 
   /// True when pressure is imposed (pressure inlet/outlet).
   bool fixesPressure() const { return type == PatchType::PressureInlet || type == PatchType::PressureOutlet; }

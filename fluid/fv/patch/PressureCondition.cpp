@@ -20,6 +20,11 @@ MomentumCoefficients PressureCondition::momentum(const BoundaryFace& face, const
   return {0.0, -F * inflowVelocity(face, uP)};
 }
 
+double PressureCondition::facePressure(const BoundaryFace& face, const Vec3& ub, double t) const {
+  const double p = spec_.pressureAt(t);
+  return spec_.totalPressure && ub.dot(face.normal) < 0.0 ? p - 0.5 * density_ * ub.squaredNorm() : p;
+}
+
 double PressureCondition::flux(const BoundaryFace& face, const Vec3&, const Vec3& uExtrapolated) const {
   return uExtrapolated.dot(face.area);
 }

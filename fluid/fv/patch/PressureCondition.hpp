@@ -9,14 +9,17 @@
 namespace fsi::fluid::fv {
 
 /// Imposed pressure (constant, harmonic or from a time table); outflow velocity of zero gradient,
-/// inflow velocity normal to the face.
+/// inflow velocity normal to the face. A total pressure p0 (spec.totalPressure) gives the face
+/// p0 - rho |u|^2 / 2 where the flow enters and p0 where it leaves (as OpenFOAM's totalPressure),
+/// with the face velocity of the last update.
 class PressureCondition final : public PatchCondition {
 public:
-  /// The pressure inlet or outlet of `spec`.
-  explicit PressureCondition(PatchSpec spec) : spec_(std::move(spec)) {}
+  /// The pressure inlet or outlet of `spec`, in a fluid of `density` [kg/m^3].
+  PressureCondition(PatchSpec spec, double density) : spec_(std::move(spec)), density_(density) {}
   PatchType type() const override { return spec_.type; }
   bool fixesPressure() const override { return true; }
   double pressure(double t) const override { return spec_.pressureAt(t); }
+  double facePressure(const BoundaryFace& face, const Vec3& ub, double t) const override;
   Vec3 velocity(const BoundaryFace& face, const Vec3& uP, double t) const override;
   /// Outflow: convection of the owner's velocity (implicit F u_P); inflow: of its normal part
   /// (explicit, -F (u_P . n) n in the source); no diffusion.
@@ -26,6 +29,7 @@ public:
 
 private:
   PatchSpec spec_;
+  double density_;
 };
 
 } // namespace fsi::fluid::fv

@@ -16,6 +16,7 @@ add_executable(test_fluid_fv
   CylinderTest.cpp
   LoadsTest.cpp
   PressureDifferencesTest.cpp
+  TotalPressureTest.cpp
   WomersleyTest.cpp
   ValveMeshTest.cpp
 )
