@@ -17,6 +17,7 @@
 #include "structure/StructureModel.hpp"
 
 #include <algorithm>
+#include <iomanip>
 #include <atomic>
 #include <cctype>
 #include <chrono>
@@ -149,23 +150,64 @@ std::vector<std::string> split(const std::string& s) {
   return out;
 }
 
-/// Progress line from the last row of history.csv.
-std::string progress(const std::filesystem::path& history, double end, double wall) {
+/// Rows of a CSV file without its header (0 when it does not exist).
+long dataRows(const std::filesystem::path& csv) {
+  std::ifstream in(csv);
+  long lines = 0;
+  for (std::string line; std::getline(in, line);) ++lines;
+  return std::max(0L, lines - 1);
+}
+
+/// Estimate of the wall time left: the simulated time's rate since the first row seen.
+class TimeLeft {
+public:
+  /// Wall seconds left at simulated time t [s] and wall time `wall` [s] (negative: not known yet).
+  double at(double t, double wall, double end) {
+    if (t0_ < 0) {
+      t0_ = t;
+      wall0_ = wall;
+    }
+    return t > t0_ ? (end - t) * (wall - wall0_) / (t - t0_) : -1.0;
+  }
+
+private:
+  double t0_ = -1.0, wall0_ = 0.0;
+};
+
+/// "12 s", "3.5 min" or "1.2 h".
+std::string duration(double seconds) {
+  std::ostringstream out;
+  out.precision(2);
+  if (seconds < 90) out << std::fixed << std::setprecision(0) << seconds << " s";
+  else if (seconds < 5400) out << std::fixed << std::setprecision(1) << seconds / 60 << " min";
+  else out << std::fixed << std::setprecision(1) << seconds / 3600 << " h";
+  return out.str();
+}
+
+/// Progress line from the last row of history.csv, with the time left (when `left` is given)
+/// and the number of remeshes so far (rows of remesh.csv next to it, when there are any).
+std::string progress(const std::filesystem::path& history, double end, double wall, TimeLeft* left = nullptr) {
   const auto [header, last] = firstAndLastLine(history);
   if (last.empty()) return "starting";
   try {
   const auto names = split(header), values = split(last);
   std::ostringstream out;
   out.precision(4);
+  double t = -1.0;
   for (std::size_t i = 0; i < names.size() && i < values.size(); ++i) {
     const std::string& n = names[i];
+    if (n == "time") t = std::stod(values[i]);
     if (n == "time") out << "t " << std::stod(values[i]) * 1e3 << "/" << end * 1e3 << " ms";
     else if (n == "window") out << "  window " << values[i];
     else if (n == "iterations") out << "  it " << values[i];
     else if (n.rfind("theta_", 0) == 0) out << "  " << n.substr(6) << " " << std::stod(values[i]) * 180 / M_PI << " deg";
     else if (n == "wall_time") out << "  " << std::stod(values[i]) * 1e3 << " ms/window";
   }
-  out << "  (" << wall << " s)";
+  if (const long remeshes = dataRows(history.parent_path() / "remesh.csv"); remeshes > 0)
+    out << "  " << remeshes << (remeshes == 1 ? " remesh" : " remeshes");
+  out << "  (" << wall << " s";
+  if (const double rest = left && t >= 0 ? left->at(t, wall, end) : -1.0; rest >= 0) out << ", ~" << duration(rest) << " left";
+  out << ")";
   return out.str();
   } catch (const std::exception&) {
     return "running";
@@ -350,6 +392,7 @@ int launch(int argc, char** argv) {
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto lastShown = start - std::chrono::hours(1);
+  TimeLeft timeLeft; // from the rows this launcher sees (a resumed run starts later)
   std::optional<std::size_t> firstFailure;
   auto failedAt = std::chrono::steady_clock::time_point::max(); // when the first process failed
   const auto grace = std::chrono::milliseconds(static_cast<long>(o.heartbeatTimeout * 1000) + 2000);
@@ -380,7 +423,7 @@ int launch(int argc, char** argv) {
     if (now - lastShown > (tty ? std::chrono::milliseconds(250) : std::chrono::milliseconds(5000))) {
       lastShown = now;
       const std::string line = progress(run.outputDir / "history.csv", run.end,
-                                        std::chrono::duration<double>(now - start).count());
+                                        std::chrono::duration<double>(now - start).count(), &timeLeft);
       if (tty) std::fprintf(stderr, "\r\033[K%s", line.c_str());
       else std::fprintf(stderr, "%s\n", line.c_str());
     }

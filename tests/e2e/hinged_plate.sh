@@ -14,6 +14,10 @@ for scheme in weak strong; do
     { tail -20 "$work/$scheme.txt"; fail "$scheme run failed"; }
   pass "$scheme run finished"
 done
+# the progress lines (every 5 s without a terminal) give the remesh count and the time left
+line=$(grep -E "^t .* remesh(es)? .*left\)" "$work/strong.txt" | tail -1)
+[ -n "$line" ] || { grep -E "^t " "$work/strong.txt" | tail -3; fail "no progress line with the remeshes and the time left"; }
+pass "progress line: $line"
 $PY - "$work" <<'PYEOF' || fail "hinged plate figures"
 import csv, math, re, sys
 work = sys.argv[1]
