@@ -7,8 +7,10 @@
 #include "common/transport/Messages.hpp"
 
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace fsi::common {
@@ -43,6 +45,10 @@ public:  /// Solves [t, t + dt] with the bodies moving to `bodies` at t + dt; re
   virtual void accept(double t) {}
   /// Ends the run (flushes outputs).
   virtual void finish() {}
+  /// The angle range [rad] of each body by name (the structure's stops): a model that makes its
+  /// geometry anew at the bodies' angles makes it at the nearest angle within them (the
+  /// kinematics of a coupling iterate may overshoot a stop slightly).
+  virtual void setAngleLimits(const std::map<std::string, std::pair<double, double>>& /*limits*/) {}
   /// Bodies the model computes loads for, in order; empty when it serves any body it is given.
   virtual std::vector<std::string> bodyNames() const { return {}; }
   /// Writes the state the next window starts from (after the last accepted window) for a

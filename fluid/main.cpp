@@ -25,24 +25,29 @@ void checkResult(const fluid::FluidResult& r, const transport::Command& cmd) {
             problem);
 }
 
+/// The structure's stops by body name (empty without a [structure] section).
+fluid::BodyStops structureStops(const common::Config& config) {
+  fluid::BodyStops stops;
+  if (!config.has("structure")) return stops;
+  const auto structure = structure::makeStructureModel(config);
+  for (std::size_t b = 0; b < structure->bodyNames().size(); ++b) stops[structure->bodyNames()[b]] = structure->stops()[b];
+  return stops;
+}
+
 int fluidMain(int argc, char** argv) {
   auto [options, config, run, resumed] = common::loadProcessCase(argc, argv, "fsi-fluid", true);
   if (options.standalone) {
     FSI_CHECK(config.text("fluid.model", std::nullopt) == "fv", config.where("fluid.model"),
               ": --standalone runs the finite-volume model only (model = \"fv\")");
-    fluid::BodyStops stops; // a prescribed motion stays within the structure's stops
-    if (config.has("structure")) {
-      const auto structure = structure::makeStructureModel(config);
-      for (std::size_t b = 0; b < structure->bodyNames().size(); ++b)
-        stops[structure->bodyNames()[b]] = structure->stops()[b];
-    }
-    return fluid::runFvStandalone(config, run.outputDir, stops);
+    // a prescribed motion stays within the structure's stops
+    return fluid::runFvStandalone(config, run.outputDir, structureStops(config));
   }
   std::unique_ptr<fluid::FluidModel> model;
   common::SessionSettings session{transport::Role::Fluid, options.runId, options.heartbeat, run,
                                   structure::bodyNamesOf(config), resumed ? resumed->window + 1 : 0};
   const std::function<common::SolverCallbacks<transport::Loads>()> setup = [&] {
     model = fluid::makeFluidModel(config, run.outputDir);
+    model->setAngleLimits(structureStops(config)); // a remesh makes the geometry within the stops
     config.rejectUnknown(common::runSectionsAnd("fluid"));
     if (resumed)
       common::restoreFromPart(*resumed, options.resume, [&](common::ByteReader& in) { model->readCheckpoint(in); });

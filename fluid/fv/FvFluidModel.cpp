@@ -153,6 +153,16 @@ public:
       outputs_->writeVtk(solver_->time(), *solver_);
   }
 
+  void setAngleLimits(const std::map<std::string, std::pair<double, double>>& limits) override {
+    if (!remesher_) return;
+    std::vector<std::pair<double, double>> perBody;
+    for (const auto& b : solver_->settings().bodies) {
+      const auto it = limits.find(b.name);
+      perBody.push_back(it != limits.end() ? it->second : std::pair{-std::numbers::pi, std::numbers::pi});
+    }
+    remesher_->setAngleLimits(std::move(perBody));
+  }
+
   std::vector<std::string> bodyNames() const override {
     std::vector<std::string> names;
     for (const auto& b : solver_->settings().bodies) names.push_back(b.name);
@@ -285,6 +295,7 @@ int runFvStandalone(const common::Config& config, const std::filesystem::path& o
     }
   }
   auto model = makeFvFluidModel(config, outputDir);
+  model->setAngleLimits(stops);
   auto* fvModel = dynamic_cast<FvFluidModel*>(model.get());
   common::setupComplete(); // failures from here on are of the run (exit 1), not of the input (exit 2)
   const long nSteps = std::lround(end / dt);

@@ -4,6 +4,7 @@
 #include "common/Log.hpp"
 #include "fluid/fv/remesh/FieldTransfer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <numbers>
 
@@ -36,9 +37,19 @@ Remesher::Remesher(RemeshSpec spec, std::string script, GeometryParameters param
     FSI_CHECK(!b.angleParameter.empty(), "[fluid.bodies.", b.name, "] angle_parameter is needed to remesh");
 }
 
+void Remesher::setAngleLimits(std::vector<std::pair<double, double>> limits) {
+  FSI_CHECK(limits.size() == bodies_.size(), "fv: angle limits for ", limits.size(), " bodies, the remesher has ",
+            bodies_.size());
+  limits_ = std::move(limits);
+}
+
 GeometryParameters Remesher::parametersAt(const std::vector<double>& angles) const {
   GeometryParameters p = parameters_;
-  for (std::size_t b = 0; b < bodies_.size(); ++b) p[bodies_[b].angleParameter] = angles[b] * deg;
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    double a = angles[b];
+    if (!limits_.empty()) a = std::clamp(a, limits_[b].first, limits_[b].second);
+    p[bodies_[b].angleParameter] = a * deg;
+  }
   return p;
 }
 

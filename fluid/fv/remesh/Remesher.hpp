@@ -10,6 +10,7 @@
 
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace fsi::fluid::fv {
@@ -36,7 +37,10 @@ public:
   /// `parameters`; the bodies (for their angle parameters); `make` builds a mesh.
   Remesher(RemeshSpec spec, std::string script, GeometryParameters parameters, std::vector<BodySpec> bodies,
            MeshMaker make);
-  /// The parameters for a mesh with the bodies at `angles` [rad].
+  /// The angle range [rad] a mesh may be made at, per body in order (unset: any angle): a
+  /// remesh at an angle beyond it makes the geometry at the nearest limit.
+  void setAngleLimits(std::vector<std::pair<double, double>> limits);
+  /// The parameters for a mesh with the bodies at `angles` [rad] (limited by setAngleLimits).
   GeometryParameters parametersAt(const std::vector<double>& angles) const;
   /// Called after a remesh, before the motion that needed it, with its record (`after` not yet set).
   using RemeshedHook = std::function<void(const RemeshRecord&)>;
@@ -60,6 +64,7 @@ private:
   GeometryParameters parameters_;
   std::vector<BodySpec> bodies_;
   MeshMaker make_;
+  std::vector<std::pair<double, double>> limits_;
   std::vector<RemeshRecord> records_;
 };
 

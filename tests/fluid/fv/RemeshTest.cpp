@@ -301,3 +301,28 @@ TEST(FvRemesh, DISABLED_FullRemeshTiming) {
   EXPECT_TRUE(rep.converged);
   EXPECT_LT(r.report.divergenceAfter, 1e-10);
 }
+
+// A coupling iterate may carry a leaflet slightly past its stop: the remesh then makes the valve
+// geometry (which refuses angles beyond its stops) at the stop, once the remesher has the limits.
+TEST(FvRemesh, AngleLimitsKeepTheGeometryWithinTheStops) {
+  const auto script = std::filesystem::path(FSI_FV_CASES_DIR) / "sjm27_2d" / "valve2d.geo";
+  std::vector<BodySpec> bodies(2);
+  bodies[0].name = "left";
+  bodies[0].angleParameter = "angle_left_deg";
+  bodies[1].name = "right";
+  bodies[1].angleParameter = "angle_right_deg";
+  Remesher remesher(defaultLimits(), script.string(), {{"mesh_level", 0.0}}, bodies,
+                    [&](const GeometryParameters& p) { return std::make_unique<Mesh>(loadMesh(script, p)); });
+  const std::vector<double> past{84.0107 * degree, 83.99 * degree};
+  try {
+    remesher.meshAt(past);
+    FAIL() << "the geometry accepted 84.0107 deg";
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("outside the stops"), std::string::npos) << e.what();
+  }
+  remesher.setAngleLimits({{24 * degree, 84 * degree}, {24 * degree, 84 * degree}});
+  const auto p = remesher.parametersAt(past);
+  EXPECT_DOUBLE_EQ(p.at("angle_left_deg"), 84.0);
+  EXPECT_NEAR(p.at("angle_right_deg"), 83.99, 1e-12);
+  EXPECT_GT(remesher.meshAt(past)->nCells(), 1000);
+}
