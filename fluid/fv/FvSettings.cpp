@@ -101,10 +101,11 @@ BodySpec readBody(const Config& c, const std::string& name) {
   return b;
 }
 
-PressureDifferenceSpec readPressureDifference(const Config& c, const std::string& body, const std::string& name) {
-  const std::string base = "fluid.bodies." + body + ".pressure_difference." + name;
+PressureDifferenceSpec readPressureDifference(const Config& c, const BodySpec& body, const std::string& name) {
+  const std::string base = "fluid.bodies." + body.name + ".pressure_difference." + name;
   PressureDifferenceSpec d;
-  d.body = body;
+  d.body = body.name;
+  d.meshAngle = body.meshAngle;
   d.name = name;
   d.point = vec3(c, base + ".point", std::nullopt);
   d.outerNormal = direction(c, base + ".outer_normal", std::nullopt);
@@ -188,7 +189,7 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   o.pressureDifferences.clear();
   for (const auto& b : s.bodies)
     for (const auto& name : c.subsections("fluid.bodies." + b.name + ".pressure_difference"))
-      o.pressureDifferences.push_back(readPressureDifference(c, b.name, name));
+      o.pressureDifferences.push_back(readPressureDifference(c, b, name));
   o.forcesInterval = static_cast<int>(c.integer("fluid.output.forces_interval", 1, Range::closed(1, 1e9)));
 }
 

@@ -39,7 +39,8 @@ PressureDifferences::Sides PressureDifferences::evaluate(const PressureDifferenc
                                                          const FvSolver& solver) const {
   const int b = bodyIndex(solver, spec.body);
   const BodySpec& body = solver.settings().bodies[b];
-  const Eigen::Matrix3d turn = body.axis.rotation(solver.bodies()[b].angle - body.meshAngle);
+  // from the angle the point is given at, not the present mesh's (a remesh makes it anew)
+  const Eigen::Matrix3d turn = body.axis.rotation(solver.bodies()[b].angle - spec.meshAngle);
   const Vec3 point = body.axis.point + turn * (spec.point - body.axis.point);
   const Vec3 normal = turn * spec.outerNormal;
   const Mesh& mesh = solver.mesh();

@@ -15,7 +15,8 @@ class FvSolver;
 /// pressure of the body's faces on the outer side (face normal within 60 deg of the outer normal)
 /// minus that on the inner side, over the faces whose centre lies within `radius` of the point
 /// measured along the surface (the offset along the normal, across the body, does not count).
-/// The point and the normal turn with the body from its mesh angle to its present angle.
+/// The point and the normal turn with the body from the angle they are given at to its present
+/// angle, whatever mesh it is on.
 class PressureDifferences {
 public:
   /// Checks every spec against the solver's mesh at its present angles: the body exists and

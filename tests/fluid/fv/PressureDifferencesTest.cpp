@@ -40,9 +40,9 @@ TEST(FvPressureDifferences, TipEdgeFollowsThePlate) {
   const auto file = test::makePlateMesh(dir, {{"angle_deg", 30.0}, {"h_plate", 0.2e-3}, {"h_far", 2e-3}});
   FvSolver solver(std::make_unique<Mesh>(loadMesh(file)), test::plateSlabSettings(0.0));
   const double a0 = 30.0 * degree;
-  PressureDifferenceSpec tip{"plate", "tip", chord * along(a0) + Vec3(0, 0, 0.5 * span), across(a0), 0.5e-3};
+  PressureDifferenceSpec tip{"plate", "tip", chord * along(a0) + Vec3(0, 0, 0.5 * span), across(a0), 0.5e-3, a0};
   PressureDifferenceSpec middle{"plate", "middle", 0.5 * chord * along(a0) + Vec3(0, 0, 0.5 * span), -across(a0),
-                                0.3e-3};
+                                0.3e-3, a0};
   const PressureDifferences differences({tip, middle}, solver);
   setSides(solver, a0, 250.0, -70.0);
   auto dp = differences.sample(solver);
@@ -59,8 +59,20 @@ TEST(FvPressureDifferences, TipEdgeFollowsThePlate) {
   // the field of the mesh angle no longer splits the turned plate's sides
   setSides(solver, a0, 250.0, -70.0);
   EXPECT_GT(std::abs(differences.sample(solver)[0] - 320.0), 1.0);
+  // on a mesh made anew at 55 deg (the solver's mesh angle is then 55 deg), and turned on to 70 deg
+  auto remade = std::make_unique<Mesh>(
+      loadMesh(test::makePlateMesh(dir, {{"angle_deg", 55.0}, {"h_plate", 0.2e-3}, {"h_far", 2e-3}})));
+  MeshFields fields{VectorField::Zero(remade->nCells(), 3), Eigen::VectorXd::Zero(remade->nCells())};
+  solver.replaceMesh(std::move(remade), fields, 1e-3);
+  ASSERT_NEAR(solver.meshAngles()[0], a1, 1e-12);
+  const double a2 = 70.0 * degree;
+  solver.moveBodies({{a2, 0.0}});
+  setSides(solver, a2, 15.0, -5.0);
+  dp = differences.sample(solver);
+  EXPECT_NEAR(dp[0], 20.0, 1e-9);
+  EXPECT_NEAR(dp[1], -20.0, 1e-9);
 
-  PressureDifferenceSpec away{"plate", "away", Vec3(-5e-3, 0, 0.5 * span), across(a0), 0.5e-3};
+  PressureDifferenceSpec away{"plate", "away", Vec3(-5e-3, 0, 0.5 * span), across(a0), 0.5e-3, a0};
   try {
     PressureDifferences bad({away}, solver);
     FAIL() << "a point away from the plate was accepted";
