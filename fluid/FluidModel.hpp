@@ -45,9 +45,9 @@ public:  /// Solves [t, t + dt] with the bodies moving to `bodies` at t + dt; re
   virtual void accept(double t) {}
   /// Ends the run (flushes outputs).
   virtual void finish() {}
-  /// The angle range [rad] of each body by name (the structure's stops): the kinematics of a
-  /// coupling iterate may carry a body past a stop; a model that moves its mesh with the bodies
-  /// keeps them within the range, and makes its geometry anew within it.
+  /// The angle range [rad] of each body by name (the structure's stops): a model that makes its
+  /// geometry anew at the bodies' angles makes it at the nearest angle within them (the
+  /// kinematics of a coupling iterate may overshoot a stop slightly).
   virtual void setAngleLimits(const std::map<std::string, std::pair<double, double>>& /*limits*/) {}
   /// Bodies the model computes loads for, in order; empty when it serves any body it is given.
   virtual std::vector<std::string> bodyNames() const { return {}; }

@@ -13,7 +13,6 @@
 #include "fluid/fv/post/PatchMeans.hpp"
 #include "fluid/fv/remesh/Remesher.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -155,7 +154,6 @@ public:
   }
 
   void setAngleLimits(const std::map<std::string, std::pair<double, double>>& limits) override {
-    limits_ = limits;
     if (!remesher_) return;
     std::vector<std::pair<double, double>> perBody;
     for (const auto& b : solver_->settings().bodies) {
@@ -230,10 +228,7 @@ private:
       bool given = false;
       for (const auto& k : bodies)
         if (k.body == specs[b].name) {
-          // an iterate of strong coupling may carry a body past its stop: the fluid keeps it there
-          const auto limit = limits_.find(k.body);
-          states[b] = {limit == limits_.end() ? k.theta : std::clamp(k.theta, limit->second.first, limit->second.second),
-                       k.omega};
+          states[b] = {k.theta, k.omega};
           given = true;
         }
       FSI_CHECK(given || specs.empty() || solver_->settings().motion.method == "none", "fluid body '",
@@ -254,7 +249,6 @@ private:
   std::vector<transport::BodyKinematics> lastKinematics_; ///< of the last advance
   std::vector<double> windowStart_;                       ///< the bodies' angles at the last advance's start [rad]
   std::map<std::string, bool> atStop_;                    ///< each body's stop state at the last accepted window's end
-  std::map<std::string, std::pair<double, double>> limits_; ///< each body's angle range (its stops) [rad]
   bool stopChanged_ = false;                              ///< a stop was reached or left in the last accepted window
 };
 

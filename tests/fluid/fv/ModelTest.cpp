@@ -259,21 +259,3 @@ TEST(FvModel, RemeshingErrorsNameTheScriptAndTheAngles) {
   EXPECT_TRUE(contains(strict, "plate.geo") && contains(strict, "plate 30 deg") && contains(strict, "min_volume_ratio"))
       << strict;
 }
-
-// With the structure's stops given, kinematics past a stop (a strong-coupling iterate) move the
-// body to the stop: the window gives the loads of the body at the stop, bit for bit.
-TEST(FvModel, KinematicsPastAStopKeepTheBodyAtIt) {
-  const auto mesh = coarsePlate("model_limits");
-  const Config c = Config::fromString(plateCase(mesh, ""), mesh.parent_path() / "case.toml");
-  constexpr double degree = 3.14159265358979323846 / 180.0;
-  auto limited = fsi::fluid::makeFvFluidModel(c, {});
-  limited->setAngleLimits({{"plate", {20.0 * degree, 31.0 * degree}}});
-  auto free = fsi::fluid::makeFvFluidModel(c, {});
-  const FluidResult past = limited->advance(0.0, 1e-4, {{"plate", 31.5 * degree, 5.0, 0.0, false}});
-  const FluidResult atStop = free->advance(0.0, 1e-4, {{"plate", 31.0 * degree, 5.0, 0.0, false}});
-  const FluidResult unlimited = free->advance(1e-4, 1e-4, {{"plate", 31.5 * degree, 5.0, 0.0, false}});
-  ASSERT_EQ(past.loads.size(), 1u);
-  EXPECT_EQ(past.loads[0].momentPressure, atStop.loads[0].momentPressure);
-  EXPECT_EQ(past.loads[0].momentViscous, atStop.loads[0].momentViscous);
-  EXPECT_NE(unlimited.loads[0].momentPressure, atStop.loads[0].momentPressure);
-}
