@@ -9,6 +9,7 @@
 #include "common/app/RunOutput.hpp"
 #include "common/checkpoint/AtomicFile.hpp"
 #include "common/checkpoint/CheckpointStore.hpp"
+#include "launcher/TimeLeft.hpp"
 #include "common/transport/Participant.hpp"
 #include "coupler/CouplingSettings.hpp"
 #include "fluid/FluidModel.hpp"
@@ -158,26 +159,10 @@ long dataRows(const std::filesystem::path& csv) {
   return std::max(0L, lines - 1);
 }
 
-/// Estimate of the wall time left: the simulated time's rate since the first row seen.
-class TimeLeft {
-public:
-  /// Wall seconds left at simulated time t [s] and wall time `wall` [s] (negative: not known yet).
-  double at(double t, double wall, double end) {
-    if (t0_ < 0) {
-      t0_ = t;
-      wall0_ = wall;
-    }
-    return t > t0_ ? (end - t) * (wall - wall0_) / (t - t0_) : -1.0;
-  }
-
-private:
-  double t0_ = -1.0, wall0_ = 0.0;
-};
 
 /// "12 s", "3.5 min" or "1.2 h".
 std::string duration(double seconds) {
   std::ostringstream out;
-  out.precision(2);
   if (seconds < 90) out << std::fixed << std::setprecision(0) << seconds << " s";
   else if (seconds < 5400) out << std::fixed << std::setprecision(1) << seconds / 60 << " min";
   else out << std::fixed << std::setprecision(1) << seconds / 3600 << " h";
@@ -186,7 +171,7 @@ std::string duration(double seconds) {
 
 /// Progress line from the last row of history.csv, with the time left (when `left` is given)
 /// and the number of remeshes so far (rows of remesh.csv next to it, when there are any).
-std::string progress(const std::filesystem::path& history, double end, double wall, TimeLeft* left = nullptr) {
+std::string progress(const std::filesystem::path& history, double end, double wall, launcher::TimeLeft* left = nullptr) {
   const auto [header, last] = firstAndLastLine(history);
   if (last.empty()) return "starting";
   try {
@@ -392,7 +377,7 @@ int launch(int argc, char** argv) {
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto lastShown = start - std::chrono::hours(1);
-  TimeLeft timeLeft; // from the rows this launcher sees (a resumed run starts later)
+  launcher::TimeLeft timeLeft; // from the rows this launcher sees (a resumed run starts later)
   std::optional<std::size_t> firstFailure;
   auto failedAt = std::chrono::steady_clock::time_point::max(); // when the first process failed
   const auto grace = std::chrono::milliseconds(static_cast<long>(o.heartbeatTimeout * 1000) + 2000);

@@ -13,8 +13,8 @@ namespace fsi::coupler {
 class LocalSolverLink final : public SolverLink {
 public:
   /// Both models are borrowed and must outlive the link.
-  LocalSolverLink(structure::StructureModel& structure, fluid::FluidModel& fluid)
-      : structure_(structure), fluid_(fluid) {}
+  /// The fluid gets the structure's stops as its bodies' angle limits.
+  LocalSolverLink(structure::StructureModel& structure, fluid::FluidModel& fluid);
   transport::Kinematics solveStructure(const Step& step, const std::vector<transport::BodyLoads>& loads) override;
   transport::Loads solveFluid(const Step& step, const std::vector<transport::BodyKinematics>& kinematics) override;
   void accept(const Step& step) override;

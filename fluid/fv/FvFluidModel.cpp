@@ -11,12 +11,14 @@
 #include "fluid/fv/post/FvOutputs.hpp"
 #include "fluid/fv/post/Loads.hpp"
 #include "fluid/fv/post/PatchMeans.hpp"
+#include "fluid/fv/post/PressureDifferences.hpp"
 #include "fluid/fv/remesh/Remesher.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <malloc.h>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <optional>
@@ -76,8 +78,10 @@ public:
     common::logInfo("fv: memory after setting up the solver: ", memoryUse());
     if (!outputDir.empty())
       outputs_ = std::make_unique<fv::FvOutputs>(outputDir, output_, *solver_);
-    else
-      fv::Probes(output_.probes, *solver_); // a probe outside the mesh is refused all the same
+    else { // a probe outside the mesh, or a pressure-difference point off its body, is refused all the same
+      fv::Probes(output_.probes, *solver_);
+      fv::PressureDifferences(output_.pressureDifferences, *solver_);
+    }
     // the saved state is taken at the first saveState (the coupler saves before every advance;
     // a stand-alone run never does, and keeps no copy of the fields)
   }
@@ -158,7 +162,8 @@ public:
     std::vector<std::pair<double, double>> perBody;
     for (const auto& b : solver_->settings().bodies) {
       const auto it = limits.find(b.name);
-      perBody.push_back(it != limits.end() ? it->second : std::pair{-std::numbers::pi, std::numbers::pi});
+      constexpr double any = std::numeric_limits<double>::infinity();
+      perBody.push_back(it != limits.end() ? it->second : std::pair{-any, any});
     }
     remesher_->setAngleLimits(std::move(perBody));
   }

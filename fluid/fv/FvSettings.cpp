@@ -211,15 +211,18 @@ void checkAgainstPatches(const FvSettings& s, const FvOutputSettings& o, const s
     FSI_CHECK(has(name), "[fluid.patches.", name, "]: the mesh has no patch '", name, "' (its patches: ", all, ")");
   for (std::size_t i = 0; i < s.bodies.size(); ++i) {
     const BodySpec& b = s.bodies[i];
-    FSI_CHECK(has(b.patch), "[fluid.bodies.", b.name, "] patch = \"", b.patch, "\": the mesh has no such patch");
+    FSI_CHECK(has(b.patch), "[fluid.bodies.", b.name, "] patch = \"", b.patch, "\": the mesh has no such patch (its patches: ",
+              all, ")");
     FSI_CHECK(s.patches.at(b.patch).type == PatchType::Wall, "[fluid.bodies.", b.name, "] patch '", b.patch,
               "' is a ", patchTypeName(s.patches.at(b.patch).type), " patch; a body's patch must be a wall");
     for (std::size_t j = 0; j < i; ++j)
       FSI_CHECK(s.bodies[j].patch != b.patch, "[fluid.bodies.", b.name, "] and [fluid.bodies.", s.bodies[j].name,
                 "] name the same patch '", b.patch, "'");
   }
-  for (const std::string* key : {&o.flowRatePatch, &o.upstreamPatch, &o.downstreamPatch})
-    FSI_CHECK(key->empty() || has(*key), "[fluid] patch '", *key, "' named for monitoring does not exist");
+  for (const auto& [key, value] : {std::pair{"flow_rate_patch", &o.flowRatePatch}, std::pair{"upstream_patch", &o.upstreamPatch},
+                                    std::pair{"downstream_patch", &o.downstreamPatch}})
+    FSI_CHECK(value->empty() || has(*value), "[fluid] ", key, " = \"", *value, "\": the mesh has no such patch (its patches: ",
+              all, ")");
   FSI_CHECK(o.upstreamPatch.empty() == o.downstreamPatch.empty(),
             "[fluid] upstream_patch and downstream_patch must be given together");
 }

@@ -38,10 +38,10 @@ struct ProbeSpec {
 struct PressureDifferenceSpec {
   std::string body;   ///< body name
   std::string name;   ///< name (column `<body>_<name>_dp` of pressure_difference.csv)
-  Vec3 point;         ///< a point of the body at its mesh angle, such as the mid-point of an edge [m]
-  Vec3 outerNormal;   ///< unit normal of the outer surface there at the mesh angle, pointing into the fluid
-  double radius;      ///< faces whose centre lies within this distance of the point along the surface [m]
-  double meshAngle;   ///< the body's angle the point and normal are given at (its `mesh_angle_deg`) [rad]
+  Vec3 point = Vec3::Zero();       ///< a point of the body at its mesh angle, such as the mid-point of an edge [m]
+  Vec3 outerNormal = Vec3::UnitX(); ///< unit normal of the outer surface there at the mesh angle, pointing into the fluid
+  double radius = 0.0;    ///< faces whose centre lies within this distance of the point along the surface [m]
+  double meshAngle = 0.0; ///< the body's angle the point and normal are given at (its `mesh_angle_deg`) [rad]
 };
 
 /// When and how the mesh is made anew (`[fluid.remesh]`).

@@ -803,12 +803,15 @@ void FvSolver::restoreCheckpoint(const State& state) {
 // ---------------------------------------------------------------------------------------------
 // Mesh replacement
 
-RemeshReport FvSolver::replaceMesh(std::unique_ptr<Mesh> mesh, const MeshFields& fields, double dt) {
+RemeshReport FvSolver::replaceMesh(std::unique_ptr<Mesh> mesh, const MeshFields& fields, double dt,
+                                   const std::vector<double>& meshAngles) {
   FSI_CHECK(fields.u.rows() == mesh->nCells() && fields.p.size() == mesh->nCells(), "fv: transferred fields of ",
             fields.u.rows(), " cells for a mesh of ", mesh->nCells());
+  assert(meshAngles.empty() || meshAngles.size() == s_.bodies.size());
   const ScopedTimer timer(timings_.geometry);
   mesh_ = std::move(mesh);
-  for (std::size_t b = 0; b < s_.bodies.size(); ++b) s_.meshAngles[b] = s_.bodies[b].angle;
+  for (std::size_t b = 0; b < s_.bodies.size(); ++b)
+    s_.meshAngles[b] = meshAngles.empty() ? s_.bodies[b].angle : meshAngles[b];
   setUpMesh();
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();

@@ -120,12 +120,13 @@ public:
   MotionQuality movePoints(const std::vector<Vec3>& points, const RemeshSpec* limits = nullptr);
   /// The bodies' states (their angles in the mesh at first).
   const std::vector<BodyState>& bodies() const { return s_.bodies; }
-  /// Replaces the mesh by `mesh`, made with the bodies at their present angles (these become its
-  /// mesh angles), carrying `fields` (given on its cells): every geometric factor and the mesh
+  /// Replaces the mesh by `mesh`, made with the bodies at `meshAngles` [rad] (empty: at their
+  /// present angles), carrying `fields` (given on its cells): every geometric factor and the mesh
   /// motion are set up anew, the face fluxes made divergence-free by a projection (which also
   /// corrects u), and the time scheme restarts with a first-order step. `dt` [s] scales the
   /// reported divergence.
-  RemeshReport replaceMesh(std::unique_ptr<Mesh> mesh, const MeshFields& fields, double dt);
+  RemeshReport replaceMesh(std::unique_ptr<Mesh> mesh, const MeshFields& fields, double dt,
+                           const std::vector<double>& meshAngles = {});
   /// Wall time spent so far in the parts of the steps.
   const FvTimings& timings() const { return timings_; }
   /// Factorisations or AMG hierarchies of the pressure matrix set up so far.

@@ -155,6 +155,7 @@ std::vector<std::string> meshPatchNames(const std::filesystem::path& file, const
     std::vector<std::string> names;
     for (std::string line; std::getline(lines, line);)
       if (line.rfind("patch ", 0) == 0) names.push_back(line.substr(6));
+    FSI_CHECK(!names.empty(), "the mesh tool's --patches listed no patch");
     return names;
   } catch (const fsi::Error& e) {
     throw fsi::Error(named(file, e.what()));

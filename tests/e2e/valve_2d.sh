@@ -26,7 +26,7 @@ run "$case_dir" --check "${start[@]}" > "$work/check.txt" 2>&1 || { cat "$work/c
 pass "fsi-run --check reads the patch names without meshing ($(tail -1 "$work/check.txt"))"
 run "$case_dir" --check "${start[@]}" --set fluid.bodies.left.patch=leaflet_middle > "$work/check.txt" 2>&1 &&
   fail "--check accepted a body patch the mesh lacks"
-grep -q "leaflet_middle" "$work/check.txt" || { cat "$work/check.txt"; fail "the check did not name the missing patch"; }
+grep -q 'leaflet_middle".*no such patch' "$work/check.txt" || { cat "$work/check.txt"; fail "the check did not name the missing patch"; }
 pass "a body patch the geometry does not have is refused by the check"
 for scheme in weak strong; do
   : > "$work/mesh-calls.txt"

@@ -8,9 +8,8 @@ Vec3 SymmetryCondition::velocity(const BoundaryFace& face, const Vec3& uP, doubl
 
 MomentumCoefficients SymmetryCondition::momentum(const BoundaryFace& face, const Vec3& uP, const Vec3&, double,
                                                  double nu) const {
-  // diffusion through the plane acts on the normal part only: g (u_P - u_t) with the tangential
-  // part u_t of the owner's velocity extrapolated in time, not of the last face velocity (that
-  // lag acted as a drag g (u^{n+1} - u^n) on the tangential flow, first order in dt)
+  // diffusion through the plane acts on the normal part only: g (u_P - u_t), u_t the tangential
+  // part of the owner's velocity extrapolated in time (second order for the flow along the plane)
   const double g = nu * face.deltaCoeffArea;
   return {g, g * velocity(face, uP, 0.0)};
 }

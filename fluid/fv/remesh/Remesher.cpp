@@ -43,13 +43,16 @@ void Remesher::setAngleLimits(std::vector<std::pair<double, double>> limits) {
   limits_ = std::move(limits);
 }
 
+std::vector<double> Remesher::limited(std::vector<double> angles) const {
+  if (!limits_.empty())
+    for (std::size_t b = 0; b < angles.size(); ++b) angles[b] = std::clamp(angles[b], limits_[b].first, limits_[b].second);
+  return angles;
+}
+
 GeometryParameters Remesher::parametersAt(const std::vector<double>& angles) const {
   GeometryParameters p = parameters_;
-  for (std::size_t b = 0; b < bodies_.size(); ++b) {
-    double a = angles[b];
-    if (!limits_.empty()) a = std::clamp(a, limits_[b].first, limits_[b].second);
-    p[bodies_[b].angleParameter] = a * deg;
-  }
+  const std::vector<double> made = limited(angles);
+  for (std::size_t b = 0; b < bodies_.size(); ++b) p[bodies_[b].angleParameter] = made[b] * deg;
   return p;
 }
 
@@ -57,6 +60,7 @@ RemeshRecord Remesher::remesh(FvSolver& solver, double dt) {
   RemeshRecord r;
   r.time = solver.time();
   for (const BodyState& b : solver.bodies()) r.angles.push_back(b.angle);
+  r.angles = limited(r.angles); // the angles the mesh is made at
   r.cellsBefore = solver.mesh().nCells();
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<Mesh> mesh;
@@ -75,7 +79,7 @@ RemeshRecord Remesher::remesh(FvSolver& solver, double dt) {
   }
   const auto t2 = std::chrono::steady_clock::now();
   r.cellsAfter = mesh->nCells();
-  r.report = solver.replaceMesh(std::move(mesh), fields, dt);
+  r.report = solver.replaceMesh(std::move(mesh), fields, dt, r.angles);
   const auto t3 = std::chrono::steady_clock::now();
   r.meshSeconds = seconds(t0, t1);
   r.transferSeconds = seconds(t1, t2);

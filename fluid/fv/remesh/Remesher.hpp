@@ -63,6 +63,9 @@ private:
   std::string script_;
   GeometryParameters parameters_;
   std::vector<BodySpec> bodies_;
+  /// `angles` within the limits.
+  std::vector<double> limited(std::vector<double> angles) const;
+
   MeshMaker make_;
   std::vector<std::pair<double, double>> limits_;
   std::vector<RemeshRecord> records_;
