@@ -325,4 +325,12 @@ TEST(FvRemesh, AngleLimitsKeepTheGeometryWithinTheStops) {
   EXPECT_DOUBLE_EQ(p.at("angle_left_deg"), 84.0);
   EXPECT_NEAR(p.at("angle_right_deg"), 83.99, 1e-12);
   EXPECT_GT(remesher.meshAt(past)->nCells(), 1000);
+  // a remesh with the body past the limit: the new mesh is made, and recorded, at the limit
+  PlateRun run(plateParameters(0.6e-3, 0.6e-3, 3e-3), 40.0);
+  run.remesher->setAngleLimits({{24 * degree, 39.5 * degree}});
+  const RemeshRecord r = run.remesher->remesh(*run.solver, 1e-4);
+  ASSERT_EQ(r.angles.size(), 1u);
+  EXPECT_DOUBLE_EQ(r.angles[0], 39.5 * degree);
+  EXPECT_DOUBLE_EQ(run.solver->meshAngles()[0], 39.5 * degree);
+  EXPECT_DOUBLE_EQ(run.solver->bodies()[0].angle, 40.0 * degree);
 }
