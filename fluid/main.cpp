@@ -27,11 +27,8 @@ void checkResult(const fluid::FluidResult& r, const transport::Command& cmd) {
 
 /// The structure's stops by body name (empty without a [structure] section).
 fluid::BodyStops structureStops(const common::Config& config) {
-  fluid::BodyStops stops;
-  if (!config.has("structure")) return stops;
-  const auto structure = structure::makeStructureModel(config);
-  for (std::size_t b = 0; b < structure->bodyNames().size(); ++b) stops[structure->bodyNames()[b]] = structure->stops()[b];
-  return stops;
+  if (!config.has("structure")) return {};
+  return structure::stopsByBody(*structure::makeStructureModel(config));
 }
 
 int fluidMain(int argc, char** argv) {

@@ -11,4 +11,11 @@ const char* stopName(StopSide side) {
   return "none";
 }
 
+std::map<std::string, std::pair<double, double>> stopsByBody(const StructureModel& model) {
+  std::map<std::string, std::pair<double, double>> stops;
+  const auto s = model.stops();
+  for (std::size_t b = 0; b < model.bodyNames().size(); ++b) stops[model.bodyNames()[b]] = s[b];
+  return stops;
+}
+
 } // namespace fsi::structure

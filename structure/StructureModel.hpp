@@ -4,6 +4,7 @@
 
 #include "common/RepeatableModel.hpp"
 
+#include <map>
 #include <memory>
 #include <string>
 #include <utility>
@@ -63,6 +64,9 @@ public:
   /// Restores a state written by writeCheckpoint(); fsi::Error when it does not fit this model.
   virtual void readCheckpoint(common::ByteReader& in) = 0;
 };
+
+/// Closed and open stop [rad] of every body of `model`, by body name.
+std::map<std::string, std::pair<double, double>> stopsByBody(const StructureModel& model);
 
 /// Names of the bodies of the valve `[structure] model` names, in order, without building it.
 std::vector<std::string> bodyNamesOf(const common::Config& config);

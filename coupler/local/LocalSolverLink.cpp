@@ -5,17 +5,11 @@
 #include "common/checkpoint/ByteWriter.hpp"
 #include "structure/StructureMessages.hpp"
 
-#include <map>
-#include <string>
-#include <utility>
-
 namespace fsi::coupler {
 
 LocalSolverLink::LocalSolverLink(structure::StructureModel& structure, fluid::FluidModel& fluid)
     : structure_(structure), fluid_(fluid) {
-  std::map<std::string, std::pair<double, double>> limits;
-  for (std::size_t b = 0; b < structure.bodyNames().size(); ++b) limits[structure.bodyNames()[b]] = structure.stops()[b];
-  fluid_.setAngleLimits(limits);
+  fluid_.setAngleLimits(structure::stopsByBody(structure));
 }
 
 transport::Kinematics LocalSolverLink::solveStructure(const Step& step, const std::vector<transport::BodyLoads>& loads) {

@@ -104,7 +104,7 @@ void FvOutputs::writeVtk(double t, const FvSolver& solver) {
   vtk_->write(solver.mesh(), t, solver.velocity(), solver.pressure());
 }
 
-bool FvOutputs::writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before) {
+void FvOutputs::writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before) {
   const auto& now = solver.bodies();
   const double tolerance = 1e-9; // [rad]: a stop at the angle counts as reaching it
   for (double a : settings_.vtkAngles)
@@ -114,9 +114,8 @@ bool FvOutputs::writeVtkAtAngles(double t, const FvSolver& solver, const std::ve
         common::logInfo("fv: VTK snapshot ", vtk_->count(), " at t = ", t, " s: body ", solver.settings().bodies[b].name,
                         " passed ", a * 180.0 / std::numbers::pi, " deg");
         writeVtk(t, solver);
-        return true;
+        return;
       }
-  return false;
 }
 
 void FvOutputs::writeRemesh(const RemeshRecord& r, const FvSolver& solver) {

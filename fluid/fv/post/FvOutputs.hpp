@@ -32,8 +32,8 @@ public:
   /// Writes a VTK snapshot at time t [s].
   void writeVtk(double t, const FvSolver& solver);
   /// Writes a VTK snapshot at time t [s] when a body passed one of `[fluid.output] vtk_angles_deg`
-  /// between the angles `before` and the solver's present ones [rad]; true when it wrote one.
-  bool writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before);
+  /// between the angles `before` and the solver's present ones [rad].
+  void writeVtkAtAngles(double t, const FvSolver& solver, const std::vector<double>& before);
   /// Writes a row of remesh.csv for a remesh of the solver's mesh (done just before).
   void writeRemesh(const RemeshRecord& record, const FvSolver& solver);
   /// The VTK series written so far (null without VTK output).
