@@ -17,6 +17,7 @@ add_library(fsi_fv STATIC
   VtkWriter.cpp
   motion/BodyMotion.cpp
   motion/MeshMotionFactory.cpp
+  motion/NodeLaplacian.cpp
   motion/RigidMeshMotion.cpp
   motion/SmoothedMeshMotion.cpp
   patch/MovingWallCondition.cpp

@@ -36,6 +36,7 @@ PatchSpec readPatch(const Config& c, const std::string& base) {
   if (type == "wall") {
     bc.type = PatchType::Wall;
     bc.wallVelocity = vec3(c, base + ".velocity", Vec3::Zero());
+    bc.meshSlideWithin = c.real(base + ".mesh_slides_within", 0.0, Range::closed(0.0, 1e3), "m");
   } else if (type == "velocity_inlet") {
     bc.type = PatchType::VelocityInlet;
     const std::string profile = c.text(base + ".profile", "uniform", {"uniform", "parabolic", "parabolic_channel", "parabolic_duct"});
@@ -215,6 +216,8 @@ void checkAgainstPatches(const FvSettings& s, const FvOutputSettings& o, const s
               all, ")");
     FSI_CHECK(s.patches.at(b.patch).type == PatchType::Wall, "[fluid.bodies.", b.name, "] patch '", b.patch,
               "' is a ", patchTypeName(s.patches.at(b.patch).type), " patch; a body's patch must be a wall");
+    FSI_CHECK(s.patches.at(b.patch).meshSlideWithin == 0.0, "[fluid.patches.", b.patch, "] mesh_slides_within is set, ",
+              "but the patch is body '", b.name, "''s wall, whose nodes turn with the body");
     for (std::size_t j = 0; j < i; ++j)
       FSI_CHECK(s.bodies[j].patch != b.patch, "[fluid.bodies.", b.name, "] and [fluid.bodies.", s.bodies[j].name,
                 "] name the same patch '", b.patch, "'");

@@ -6,6 +6,7 @@
 #include "fluid/fv/Mesh.hpp"
 #include "fluid/fv/motion/BodyMotion.hpp"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ namespace fsi::fluid::fv {
 /// How the nodes of a boundary patch may move.
 enum class NodeConstraint {
   Fixed, ///< they stay (walls, inlets, outlets)
-  Slide, ///< they slide in the patch's plane (symmetry and empty planes: slabs stay slabs)
+  Slide, ///< they slide in the patch's plane (symmetry and empty planes: slabs stay slabs; walls near bodies)
   Body   ///< they turn rigidly with a body
 };
 
@@ -23,6 +24,8 @@ enum class NodeConstraint {
 struct PatchMotion {
   NodeConstraint constraint = NodeConstraint::Fixed; ///< constraint
   int body = -1;                                     ///< index of the body (NodeConstraint::Body)
+  /// NodeConstraint::Slide: only nodes closer than this to a body node slide, the others stay [m]
+  double slideWithin = std::numeric_limits<double>::infinity();
 };
 
 /// Mesh-motion method (the mesh-motion solver of OpenFOAM's fvMeshMover).

@@ -4,52 +4,25 @@
 #include "common/Log.hpp"
 #include "fluid/fv/PointSearch.hpp"
 
-#include "fluid/fv/Amg.hpp"
+#include "fluid/fv/motion/NodeLaplacian.hpp"
 
-#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCore>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace fsi::fluid::fv {
 
 namespace {
 
-/// Solves L x = rhs (every column) for the SPD node Laplacian given by its triplets: a CHOLMOD
-/// factor where its fill stays moderate (slabs, small meshes), AMG-preconditioned CG otherwise
-/// (the factor of a 3-D node Laplacian costs more memory than the flow solver's own set-up).
-void solveLaplacian(std::vector<Eigen::Triplet<double>> triplets, int n, const Eigen::MatrixXd& rhs, Eigen::MatrixXd& x) {
-  {
-    Eigen::SparseMatrix<double> l(n, n);
-    l.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt;
-    llt.analyzePattern(l);
-    const double fill = llt.cholmod().lnz; // nonzeros of the factor, from the symbolic analysis
-    if (llt.info() == Eigen::Success && fill <= 40.0 * n) {
-      llt.factorize(l);
-      FSI_CHECK(llt.info() == Eigen::Success, "mesh motion: the smoothing matrix is singular (a part of the mesh ",
-                "touches neither a body nor a fixed boundary)");
-      x = llt.solve(rhs);
-      return;
-    }
-  }
-  SparseMatrixRM l(n, n);
-  l.setFromTriplets(triplets.begin(), triplets.end());
-  l.makeCompressed();
-  triplets = {};
-  const AmgPreconditioner amg(l);
-  for (int k = 0; k < rhs.cols(); ++k) {
-    Eigen::VectorXd xk = Eigen::VectorXd::Zero(n);
-    const Eigen::VectorXd bk = rhs.col(k);
-    const CgResult r = amgCg(l, amg, bk, xk, 1e-10, 2000);
-    FSI_CHECK(r.finalResidual < 1e-6, "mesh motion: the smoothing equations did not converge (residual ",
-              r.finalResidual, " after ", r.iterations,
-              " iterations); a part of the mesh may touch neither a body nor a fixed boundary");
-    if (!r.converged)
-      common::logWarning("mesh motion: smoothing equations solved to a relative residual of ", r.finalResidual);
-    x.col(k) = xk;
-  }
+/// Two face normals whose cross product is smaller than this belong to one plane.
+constexpr double kSameNormal = 1e-6;
+
+/// Adds the plane of normal `normal` of patch `patch` to a node's planes unless it is there.
+void addPlane(std::vector<std::pair<int, Vec3>>& planes, int patch, const Vec3& normal) {
+  const auto same = [&](const auto& e) { return e.second.cross(normal).norm() < kSameNormal; };
+  if (std::find_if(planes.begin(), planes.end(), same) == planes.end()) planes.emplace_back(patch, normal);
 }
 
 } // namespace
@@ -61,12 +34,16 @@ SmoothedMeshMotion::SmoothedMeshMotion(const Mesh& mesh, std::vector<BodySpec> b
   solveBlend(mesh, spec);
 }
 
+SmoothedMeshMotion::~SmoothedMeshMotion() = default;
+
 void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches) {
   const int n = static_cast<int>(reference_.size());
   bodyOf_.assign(static_cast<std::size_t>(n), -1);
   fixed_.assign(static_cast<std::size_t>(n), 0);
-  // per node and sliding patch: the sum of the patch's face normals at the node
+  // per node: the distinct face normals of the sliding patches at the node, with their patch (a
+  // node where a patch bends, or where two patches meet, is held to the line or point of its planes)
   std::vector<std::vector<std::pair<int, Vec3>>> planes(static_cast<std::size_t>(n));
+  bool nearOnly = false; // a patch whose nodes slide only near a body
   for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
     const Patch& pa = mesh.patches()[pi];
     const PatchMotion& pm = patches[pi];
@@ -80,20 +57,22 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
           bodyOf_[v] = pm.body;
         } else if (pm.constraint == NodeConstraint::Fixed) {
           fixed_[v] = 1;
+        } else if (pm.slideWithin != std::numeric_limits<double>::infinity()) {
+          nearOnly = true; // the second pass, once the body nodes are known
         } else {
-          auto& list = planes[v];
-          auto it = std::find_if(list.begin(), list.end(), [&](const auto& e) { return e.first == static_cast<int>(pi); });
-          if (it == list.end()) list.emplace_back(static_cast<int>(pi), nf);
-          else it->second += nf;
+          addPlane(planes[v], static_cast<int>(pi), nf);
         }
       }
     }
   }
+  wallReach_.assign(static_cast<std::size_t>(n), 0.0);
+  if (nearOnly) addSlidingWalls(mesh, patches, planes);
   slideStart_.assign(static_cast<std::size_t>(n) + 1, 0);
   for (int v = 0; v < n; ++v) {
     std::vector<Vec3> basis; // orthonormal normals of the node's planes
-    for (const auto& [pi, sum] : planes[v]) {
-      Vec3 nv = sum.normalized();
+    std::vector<char> isWall; // per normal: of a sliding wall
+    for (const auto& [pi, normal] : planes[v]) {
+      Vec3 nv = normal;
       if (bodyOf_[v] >= 0) {
         const BodySpec& b = bodies_[bodyOf_[v]];
         FSI_CHECK(b.axis.direction.cross(nv).norm() < 1e-6, "[fluid.bodies.", b.name, "] axis_direction (",
@@ -103,11 +82,45 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
         continue;
       }
       for (const Vec3& e : basis) nv -= nv.dot(e) * e;
-      if (nv.norm() > 1e-6) basis.push_back(nv.normalized());
+      if (nv.norm() > 1e-6) {
+        basis.push_back(nv.normalized());
+        isWall.push_back(patches[pi].slideWithin != std::numeric_limits<double>::infinity());
+      }
     }
     if (bodyOf_[v] < 0 && basis.size() >= 3) fixed_[v] = 1;
-    if (bodyOf_[v] < 0 && !fixed_[v]) slideNormals_.insert(slideNormals_.end(), basis.begin(), basis.end());
+    if (fixed_[v] || bodyOf_[v] >= 0) wallReach_[v] = 0.0;
+    if (bodyOf_[v] < 0 && !fixed_[v]) {
+      slideNormals_.insert(slideNormals_.end(), basis.begin(), basis.end());
+      slideIsWall_.insert(slideIsWall_.end(), isWall.begin(), isWall.end());
+    }
     slideStart_[v + 1] = static_cast<int>(slideNormals_.size());
+  }
+}
+
+void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches,
+                                         std::vector<std::vector<std::pair<int, Vec3>>>& planes) {
+  const int n = static_cast<int>(reference_.size());
+  std::vector<Vec3> bodyNodes;
+  for (int v = 0; v < n; ++v)
+    if (bodyOf_[v] >= 0) bodyNodes.push_back(reference_[v]);
+  FSI_CHECK(!bodyNodes.empty(), "mesh motion: the bodies' patches have no nodes");
+  const PointSearch search(bodyNodes);
+  for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
+    const PatchMotion& pm = patches[pi];
+    if (pm.constraint != NodeConstraint::Slide || pm.slideWithin == std::numeric_limits<double>::infinity()) continue;
+    for (int f = mesh.patches()[pi].start; f < mesh.patches()[pi].end(); ++f) {
+      const Vec3 nf = mesh.faceAreas()[f].normalized();
+      for (int v : mesh.faceNodes()[f]) {
+        if (bodyOf_[v] >= 0) continue;
+        if (search.nearest(reference_[v]).second < pm.slideWithin * pm.slideWithin) {
+          addPlane(planes[v], static_cast<int>(pi), nf);
+          double& reach = wallReach_[v];
+          reach = reach > 0.0 ? std::min(reach, pm.slideWithin) : pm.slideWithin;
+        } else {
+          fixed_[v] = 1;
+        }
+      }
+    }
   }
 }
 
@@ -146,7 +159,10 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
   std::vector<char> used(static_cast<std::size_t>(n), 0);
   for (const auto& [a, b] : edges) used[a] = used[b] = 1;
   for (int v = 0; v < n; ++v)
-    if (!used[v]) fixed_[v] = 1;
+    if (!used[v]) {
+      fixed_[v] = 1;
+      wallReach_[v] = 0.0;
+    }
   std::vector<int> unknown(static_cast<std::size_t>(n), -1);
   int nu = 0;
   for (int v = 0; v < n; ++v)
@@ -176,8 +192,21 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
         if (ib >= 0 && ia < 0) rhs(ib, body * columns + k) += w * value(a, body, k);
       }
   }
+  // a sliding wall's node at t = distance to the bodies / its slide distance is held toward zero by
+  // a spring of t^2 / (1 - t) times its edges' weight: free next to the bodies, fixed at t = 1
+  std::vector<double> nodeWeight(static_cast<std::size_t>(n), 0.0);
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    nodeWeight[edges[e].first] += weight[e];
+    nodeWeight[edges[e].second] += weight[e];
+  }
+  for (int v = 0; v < n; ++v)
+    if (unknown[v] >= 0 && wallReach_[v] > 0.0) {
+      const double t = std::sqrt(search.nearest(reference_[v]).second) / wallReach_[v];
+      triplets.emplace_back(unknown[v], unknown[v], nodeWeight[v] * t * t / (1.0 - t));
+    }
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(nu, nb * columns);
-  if (nu > 0) solveLaplacian(std::move(triplets), nu, rhs, x);
+  if (nu > 0) x = NodeLaplacian(triplets, nu).solve(rhs);
+  triplets = {};
   for (int body = 0; body < nb; ++body) {
     auto field = [&](int k) {
       std::vector<double> f(static_cast<std::size_t>(n));
@@ -189,8 +218,52 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
     else
       offsets_.push_back({field(0), field(1), field(2)});
   }
+  if (std::find_if(wallReach_.begin(), wallReach_.end(), [](double t) { return t > 0.0; }) != wallReach_.end())
+    setUpWallCorrection(edges, weight);
   common::logInfo("fv: mesh motion by smoothing (", rotationBlend_ ? "rotation" : "displacement", " blend), ", nu,
                   " of ", n, " nodes free, ", edges.size(), " edges");
+}
+
+void SmoothedMeshMotion::setUpWallCorrection(const std::vector<std::pair<int, int>>& edges,
+                                             const std::vector<double>& weight) {
+  const int n = static_cast<int>(reference_.size());
+  std::vector<char> wall(static_cast<std::size_t>(n), 0); // a node on a sliding wall
+  for (int v = 0; v < n; ++v) wall[v] = wallReach_[v] > 0.0;
+  correctionUnknown_.assign(static_cast<std::size_t>(n), -1);
+  int nu = 0;
+  for (int v = 0; v < n; ++v)
+    if (bodyOf_[v] < 0 && !fixed_[v] && !wall[v]) correctionUnknown_[v] = nu++;
+  std::vector<Eigen::Triplet<double>> triplets;
+  for (std::size_t e = 0; e < edges.size(); ++e) {
+    const auto [a, b] = edges[e];
+    const int ia = correctionUnknown_[a], ib = correctionUnknown_[b];
+    if (ia >= 0) triplets.emplace_back(ia, ia, weight[e]);
+    if (ib >= 0) triplets.emplace_back(ib, ib, weight[e]);
+    if (ia >= 0 && ib >= 0) {
+      triplets.emplace_back(ia, ib, -weight[e]);
+      triplets.emplace_back(ib, ia, -weight[e]);
+    }
+    if (ia >= 0 && wall[b]) wallCoupling_.emplace_back(ia, b, weight[e]);
+    if (ib >= 0 && wall[a]) wallCoupling_.emplace_back(ib, a, weight[e]);
+  }
+  if (nu > 0 && !wallCoupling_.empty()) correction_ = std::make_unique<NodeLaplacian>(triplets, nu);
+}
+
+Vec3 SmoothedMeshMotion::blendedDisplacement(int v, const std::vector<Eigen::Matrix3d>& rot,
+                                             const std::vector<double>& turn) const {
+  const Vec3& x = reference_[v];
+  Vec3 d = Vec3::Zero();
+  for (std::size_t b = 0; b < bodies_.size(); ++b) {
+    const HingeAxis& ax = bodies_[b].axis;
+    if (rotationBlend_) {
+      const double s = shares_[b][v];
+      if (s != 0.0) d += ax.rotation(s * turn[b]) * (x - ax.point) - (x - ax.point);
+    } else {
+      const Vec3 h(offsets_[b][0][v], offsets_[b][1][v], offsets_[b][2][v]);
+      d += rot[b] * h - h;
+    }
+  }
+  return d;
 }
 
 std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) const {
@@ -202,6 +275,22 @@ std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) 
     rot[b] = bodies_[b].axis.rotation(turn[b]);
   }
   const int n = static_cast<int>(reference_.size());
+  std::vector<Vec3> d(static_cast<std::size_t>(n), Vec3::Zero()); // displacements of the free nodes
+#pragma omp parallel for schedule(static)
+  for (int v = 0; v < n; ++v)
+    if (bodyOf_[v] < 0 && !fixed_[v]) d[v] = blendedDisplacement(v, rot, turn);
+  if (correction_) { // the harmonic extension of what the sliding walls' nodes drop
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(correction_->size(), 3);
+    for (const auto& [row, w, weight] : wallCoupling_) {
+      Vec3 dropped = Vec3::Zero();
+      for (int k = slideStart_[w]; k < slideStart_[w + 1]; ++k)
+        if (slideIsWall_[k]) dropped -= d[w].dot(slideNormals_[k]) * slideNormals_[k];
+      rhs.row(row) += weight * dropped.transpose();
+    }
+    const Eigen::MatrixXd c = correction_->solve(rhs);
+    for (int v = 0; v < n; ++v)
+      if (correctionUnknown_[v] >= 0) d[v] += c.row(correctionUnknown_[v]).transpose();
+  }
   std::vector<Vec3> out(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static)
   for (int v = 0; v < n; ++v) {
@@ -211,21 +300,9 @@ std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) 
       out[v] = ax.point + rot[bodyOf_[v]] * (x - ax.point);
       continue;
     }
-    Vec3 d = Vec3::Zero();
-    if (!fixed_[v]) {
-      for (int b = 0; b < nb; ++b) {
-        const HingeAxis& ax = bodies_[b].axis;
-        if (rotationBlend_) {
-          const double s = shares_[b][v];
-          if (s != 0.0) d += ax.rotation(s * turn[b]) * (x - ax.point) - (x - ax.point);
-        } else {
-          const Vec3 h(offsets_[b][0][v], offsets_[b][1][v], offsets_[b][2][v]);
-          d += rot[b] * h - h;
-        }
-      }
-      for (int k = slideStart_[v]; k < slideStart_[v + 1]; ++k) d -= d.dot(slideNormals_[k]) * slideNormals_[k];
-    }
-    out[v] = x + d;
+    Vec3 dv = d[v];
+    for (int k = slideStart_[v]; k < slideStart_[v + 1]; ++k) dv -= dv.dot(slideNormals_[k]) * slideNormals_[k];
+    out[v] = x + dv;
   }
   return out;
 }

@@ -6,8 +6,12 @@
 #include "fluid/fv/motion/MeshMotion.hpp"
 
 #include <array>
+#include <memory>
+#include <tuple>
 
 namespace fsi::fluid::fv {
+
+class NodeLaplacian;
 
 /// Smoothed mesh motion. On the reference mesh the edge-graph Laplacian with weights
 /// (1 / max(d, |e|))^q / |e|^2 (d: distance of the edge's midpoint to the nearest body node,
@@ -18,13 +22,20 @@ namespace fsi::fluid::fv {
 ///  - blend "displacement": per body the harmonic extension of the node's offset from the hinge
 ///    axis; a node moves by (R - I) times it, R the body's rotation.
 /// Nodes on symmetry and empty planes then drop the displacement normal to their planes.
+/// Nodes of a wall that slides near the bodies (PatchMotion::slideWithin L) are free in that
+/// problem, held toward zero by a spring of t^2 / (1 - t) times their edges' weight (t: distance to
+/// the bodies / L; fixed from t = 1), and drop the displacement normal to the wall; the other free
+/// nodes then add the harmonic extension (same weights, zero on bodies and fixed nodes) of what the
+/// wall nodes dropped, so that the cells between a body and the wall share the body's motion
+/// toward the wall rather than the wall's first layer taking it all.
 /// Setting up costs one solve per body (three for "displacement"); each motion is a pass over the
-/// nodes, without any solve.
+/// nodes, plus with sliding walls one solve with three right-hand sides on a factor kept.
 class SmoothedMeshMotion final : public MeshMotion {
 public:
   /// Motion of the reference mesh `mesh` (points copied) for `bodies`, one PatchMotion per patch.
   SmoothedMeshMotion(const Mesh& mesh, std::vector<BodySpec> bodies, const std::vector<PatchMotion>& patches,
                      const MotionSpec& spec);
+  ~SmoothedMeshMotion() override;
   const char* name() const override { return "smoothing"; }
   std::vector<Vec3> points(const std::vector<double>& angles) const override;
   /// Share of body b's rotation at every node (blend "rotation"; empty otherwise).
@@ -32,9 +43,17 @@ public:
 
 private:
   void classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches);
+  /// Adds the planes of the sliding walls' nodes closer than their slide distance to a body, and
+  /// fixes the other nodes of those walls.
+  void addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches,
+                       std::vector<std::vector<std::pair<int, Vec3>>>& planes);
   /// Solves the smoothing problem for the Dirichlet values `values(body, node, column)` given
   /// on the body nodes (zero on fixed ones); returns one node field per column and body.
   void solveBlend(const Mesh& mesh, const MotionSpec& spec);
+  /// Sets up the correction of the sliding walls (edges with their weights).
+  void setUpWallCorrection(const std::vector<std::pair<int, int>>& edges, const std::vector<double>& weight);
+  /// Displacement of node v for the rotations `rot` and turns `turn`, before the wall correction.
+  Vec3 blendedDisplacement(int v, const std::vector<Eigen::Matrix3d>& rot, const std::vector<double>& turn) const;
 
   std::vector<Vec3> reference_;
   std::vector<BodySpec> bodies_;
@@ -43,8 +62,13 @@ private:
   std::vector<char> fixed_;       ///< per node: it stays
   std::vector<int> slideStart_;   ///< per node: first of its plane normals in slideNormals_ (CSR)
   std::vector<Vec3> slideNormals_; ///< orthonormal normals of the planes a node slides in
+  std::vector<char> slideIsWall_;  ///< per normal in slideNormals_: of a sliding wall
+  std::vector<double> wallReach_;  ///< per node on a sliding wall: its slide distance [m] (0: not such a node)
   std::vector<std::vector<double>> shares_;                 ///< blend "rotation": per body
   std::vector<std::array<std::vector<double>, 3>> offsets_; ///< blend "displacement": per body
+  std::vector<int> correctionUnknown_;          ///< per node: its row in the wall correction, or -1
+  std::vector<std::tuple<int, int, double>> wallCoupling_; ///< (row, wall node, weight) of the correction
+  std::unique_ptr<NodeLaplacian> correction_;   ///< the wall correction's Laplacian (null: no sliding wall)
 };
 
 } // namespace fsi::fluid::fv

@@ -4,13 +4,15 @@
 
 #include "fluid/fv/patch/PatchCondition.hpp"
 
+#include <limits>
+
 namespace fsi::fluid::fv {
 
 /// Empty patch of a 2-D slab (all empty faces are parallel planes); the out-of-plane velocity
 /// component is not solved.
 class EmptyCondition final : public PatchCondition {
 public:
-  bool nodesSlide() const override { return true; }
+  double nodesSlideWithin() const override { return std::numeric_limits<double>::infinity(); }
   PatchType type() const override { return PatchType::Empty; }
   Vec3 velocity(const BoundaryFace&, const Vec3& uP, double) const override { return uP; }
   MomentumCoefficients momentum(const BoundaryFace&, const Vec3&, const Vec3&, double, double) const override {

@@ -38,9 +38,9 @@ public:
   virtual bool fixesVelocity() const { return false; }
   /// The pressure is imposed (pressure inlets and outlets); elsewhere its normal gradient is zero.
   virtual bool fixesPressure() const { return false; }
-  /// When the mesh moves, the patch's nodes may slide in its plane (otherwise they stay, or turn
-  /// with the patch's body).
-  virtual bool nodesSlide() const { return false; }
+  /// When the mesh moves, the patch's nodes closer than this to a body [m] may slide in its plane
+  /// (0: none, infinity: all; the others stay, or turn with the patch's body).
+  virtual double nodesSlideWithin() const { return 0.0; }
   /// Imposed pressure at time t [Pa] (fixesPressure() only).
   virtual double pressure(double /*t*/) const { return 0.0; }
   /// Imposed pressure on a face whose velocity is ub, at time t [Pa] (fixesPressure() only).

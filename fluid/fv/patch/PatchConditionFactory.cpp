@@ -10,7 +10,7 @@ namespace fsi::fluid::fv {
 
 std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec, double density) {
   switch (spec.type) {
-  case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity);
+  case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity, spec.meshSlideWithin);
   case PatchType::VelocityInlet: return std::make_unique<VelocityInletCondition>(spec);
   case PatchType::PressureInlet:
   case PatchType::PressureOutlet: return std::make_unique<PressureCondition>(spec, density);

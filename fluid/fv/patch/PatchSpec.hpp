@@ -40,6 +40,7 @@ struct PatchSpec {
   double angularFrequency = 0.0;                    ///< omega of the harmonic part [rad/s]
   double phase = 0.0;                               ///< phase of the harmonic part [rad]
   bool totalPressure = false;                       ///< pressure patch: the pressure is the total pressure where the flow enters
+  double meshSlideWithin = 0.0;                     ///< wall: on a moving mesh its nodes this close to a body [m] slide along its planar parts
 
   /// True when pressure is imposed (pressure inlet/outlet).
   bool fixesPressure() const { return type == PatchType::PressureInlet || type == PatchType::PressureOutlet; }

@@ -4,12 +4,14 @@
 
 #include "fluid/fv/patch/PatchCondition.hpp"
 
+#include <limits>
+
 namespace fsi::fluid::fv {
 
 /// Symmetry plane; its face velocity is the tangential part of the owner's velocity.
 class SymmetryCondition final : public PatchCondition {
 public:
-  bool nodesSlide() const override { return true; }
+  double nodesSlideWithin() const override { return std::numeric_limits<double>::infinity(); }
   PatchType type() const override { return PatchType::Symmetry; }
   Vec3 velocity(const BoundaryFace& face, const Vec3& uP, double t) const override;
   MomentumCoefficients momentum(const BoundaryFace& face, const Vec3& uP, const Vec3& ub, double F,

@@ -42,21 +42,23 @@ protected:
     b.meshAngle = 30.0 * degree;
     return b;
   }
-  static std::vector<PatchMotion> patchMotion(const Mesh& m) {
+  /// The slab's planes slide; the walls' nodes closer than `wallsSlideWithin` [m] to the plate too.
+  static std::vector<PatchMotion> patchMotion(const Mesh& m, double wallsSlideWithin = 0.0) {
     std::vector<PatchMotion> pm(m.patches().size());
     for (std::size_t i = 0; i < pm.size(); ++i) {
       const std::string& n = m.patches()[i].name;
       if (n == "front" || n == "back") pm[i].constraint = NodeConstraint::Slide;
+      if (n == "walls" && wallsSlideWithin > 0.0) pm[i] = {NodeConstraint::Slide, -1, wallsSlideWithin};
       if (n == "plate") pm[i] = {NodeConstraint::Body, 0};
     }
     return pm;
   }
-  static std::unique_ptr<MeshMotion> motion(const std::string& blend, double exponent) {
+  static std::unique_ptr<MeshMotion> motion(const std::string& blend, double exponent, double wallsSlideWithin = 0.0) {
     MotionSpec spec;
     spec.method = "smoothing";
     spec.blend = blend;
     spec.diffusivityExponent = exponent;
-    return makeMeshMotion(spec, *mesh_, {plate()}, patchMotion(*mesh_));
+    return makeMeshMotion(spec, *mesh_, {plate()}, patchMotion(*mesh_, wallsSlideWithin));
   }
   static Quality quality(const MeshMotion& motion, double angleDeg) {
     Mesh m = *mesh_;
@@ -135,4 +137,49 @@ TEST_F(PlateMotion, AnAxisThatLeavesTheSlabIsRefused) {
     EXPECT_NE(std::string(e.what()).find("[fluid.bodies.plate] axis_direction"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("not normal to the plane of patch"), std::string::npos) << e.what();
   }
+}
+
+// Walls whose nodes slide near the plate (mesh_slides_within 6 mm; the tip is 3.1 mm from the top
+// wall at 30 deg): the wall nodes stay on the walls and in the slab's planes, those 6 mm or more
+// from the plate do not move, the near ones follow the plate along the wall (0.27 / 0.53 / 0.87 mm
+// at 15 / 60 / 80 deg), and the cells are no worse than with the walls' nodes held (min V/V0
+// 0.268 / 0.508 / 0.183 against 0.239 / 0.509 / 0.183).
+TEST_F(PlateMotion, SlidingWallNodesStayOnTheWall) {
+  const double within = 6e-3;
+  const auto sliding = motion("rotation", 2.0, within);
+  const auto held = motion("rotation", 2.0);
+  std::vector<Vec3> plateNodes;
+  const Patch& plate = mesh_->patches()[mesh_->findPatch("plate")];
+  for (int f = plate.start; f < plate.end(); ++f)
+    for (int v : mesh_->faceNodes()[f]) plateNodes.push_back(mesh_->points()[v]);
+  const auto distanceToPlate = [&](const Vec3& x) {
+    double d = 1e300;
+    for (const Vec3& p : plateNodes) d = std::min(d, (p - x).norm());
+    return d;
+  };
+  const Patch& walls = mesh_->patches()[mesh_->findPatch("walls")];
+  for (double a : {15.0, 60.0, 80.0}) {
+    const std::vector<Vec3> moved = sliding->points({a * degree});
+    double offWall = 0.0, farMoved = 0.0, nearMoved = 0.0;
+    for (int f = walls.start; f < walls.end(); ++f)
+      for (int v : mesh_->faceNodes()[f]) {
+        const Vec3& x = mesh_->points()[v];
+        const Vec3 d = moved[v] - x;
+        offWall = std::max({offWall, std::abs(d.y()), std::abs(d.z())});
+        double& worst = distanceToPlate(x) < within ? nearMoved : farMoved;
+        worst = std::max(worst, d.norm());
+      }
+    EXPECT_LT(offWall, 1e-18) << a;
+    EXPECT_EQ(farMoved, 0.0) << a;
+    EXPECT_GT(nearMoved, 1e-4) << a; // the plate's tip moves by several mm
+    const Quality s = quality(*sliding, a), h = quality(*held, a);
+    std::printf("plate at %2.0f deg: walls sliding within 6 mm: min V/V0 %.3f, max non-orthogonality %.1f deg, nodes "
+                "moved along the wall up to %.2f mm; held: %.3f, %.1f deg\n",
+                a, s.minVolumeRatio, s.maxNonOrthogonality, 1e3 * nearMoved, h.minVolumeRatio, h.maxNonOrthogonality);
+    EXPECT_LT(s.inverted, 0) << a;
+    EXPECT_GE(s.minVolumeRatio, h.minVolumeRatio - 0.02) << a;
+    EXPECT_LE(s.maxNonOrthogonality, h.maxNonOrthogonality + 1.0) << a;
+    EXPECT_LT(s.bodyCellChange, 0.05) << a;
+  }
+  EXPECT_EQ(sliding->points({45.0 * degree}), sliding->points({45.0 * degree}));
 }

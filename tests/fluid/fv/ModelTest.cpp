@@ -198,6 +198,11 @@ TEST(FvModel, BadMotionInputIsRefused) {
   // a body on a patch that is not a wall
   const std::string inlet = errorWith("patch = \"plate\"", "patch = \"inlet\"");
   EXPECT_TRUE(contains(inlet, "must be a wall")) << inlet;
+  // sliding nodes on the body's own wall
+  const std::string bodySlides =
+      errorWith("[fluid.patches.plate]\ntype = \"wall\"\n", "[fluid.patches.plate]\ntype = \"wall\"\nmesh_slides_within = 1e-3\n");
+  EXPECT_TRUE(contains(bodySlides, "[fluid.patches.plate] mesh_slides_within")) << bodySlides;
+  EXPECT_TRUE(contains(bodySlides, "turn with the body")) << bodySlides;
   // the mesh's angle missing while the mesh moves
   const std::string noAngle = errorWith("mesh_angle_deg = 30.0\n", "");
   EXPECT_TRUE(contains(noAngle, "mesh_angle_deg")) << noAngle;

@@ -60,8 +60,9 @@ struct PlateRun {
   std::unique_ptr<Remesher> remesher;
   BodySpec plate;
 
+  /// `slide`: mesh_slides_within of the channel's walls and of the duct's side walls [m].
   PlateRun(const GeometryParameters& fixed, double angleDeg, const std::string& pressureSolver = "cholmod",
-           const RemeshSpec& limits = slabLimits()) {
+           const RemeshSpec& limits = slabLimits(), std::pair<double, double> slide = {0.0, 0.0}) {
     plate.name = "plate";
     plate.patch = "plate";
     plate.axis.point = Vec3(0, hingeY, 0);
@@ -77,7 +78,10 @@ struct PlateRun {
     outlet.type = PatchType::PressureOutlet;
     const auto width = fixed.find("width");
     if (width == fixed.end() || width->second <= 0.0) sides.type = PatchType::Empty;
-    s.patches = {{"inlet", inlet}, {"outlet", outlet}, {"walls", {}}, {"plate", {}}, {"front", sides}, {"back", sides}};
+    PatchSpec walls;
+    walls.meshSlideWithin = slide.first;
+    if (sides.type == PatchType::Wall) sides.meshSlideWithin = slide.second;
+    s.patches = {{"inlet", inlet}, {"outlet", outlet}, {"walls", walls}, {"plate", {}}, {"front", sides}, {"back", sides}};
     s.bodies = {plate};
     s.motion.method = "smoothing";
     s.pressureSolver = pressureSolver;
@@ -204,8 +208,10 @@ TEST(FvRemesh, PlateTurnsThroughSixtyDegreesPastAGap) {
   expectSound(r);
 }
 
+// The duct's walls slide near the plate: the channel's top and bottom within 4 mm, the side walls
+// (parallel to the plate's turn, 1 mm from its edges) wherever the smoothing takes them.
 TEST(FvRemesh, PlateTurnsThroughSixtyDegreesPastAGapIn3D) {
-  PlateRun run(plate3dParameters(1e-3, 0.1e-3, 3e-3, 6e-3), 24.0, "cholmod", defaultLimits());
+  PlateRun run(plate3dParameters(1e-3, 0.1e-3, 3e-3, 6e-3), 24.0, "cholmod", defaultLimits(), {4e-3, 1.0});
   const Rotation r = turnThroughSixty(run, 0.04, 2e-4);
   print("3-D duct", run, r);
   expectSound(r);
@@ -213,8 +219,9 @@ TEST(FvRemesh, PlateTurnsThroughSixtyDegreesPastAGapIn3D) {
 
 /// The fine versions (scripts/bench fv-remesh): FV_REMESH_CASE "2d" or "3d", FV_REMESH_H
 /// "h_plate h_tip h_far" [m], FV_REMESH_DT [s] for a period of 0.04 s, FV_REMESH_DEPTH the 3-D duct's [m],
-/// FV_REMESH_PRESSURE the pressure solver (cholmod); FV_REMESH_TRACE set prints a line per step (Courant
-/// number, solver iterations, the largest velocity and where it is, the moment).
+/// FV_REMESH_PRESSURE the pressure solver (cholmod); FV_REMESH_SLIDE "walls sides" the walls'
+/// mesh_slides_within [m] (0 0: held); FV_REMESH_TRACE set prints a line per step (Courant number,
+/// solver iterations, the largest velocity and where it is, the moment).
 TEST(FvRemesh, DISABLED_RotationBenchmark) {
   const char* kind = std::getenv("FV_REMESH_CASE");
   const bool threeD = kind && std::string(kind) == "3d";
@@ -222,10 +229,12 @@ TEST(FvRemesh, DISABLED_RotationBenchmark) {
   const char* dt = std::getenv("FV_REMESH_DT");
   const char* depth = std::getenv("FV_REMESH_DEPTH");
   const char* pressure = std::getenv("FV_REMESH_PRESSURE");
+  std::pair<double, double> slide{0.0, 0.0};
+  if (const char* s = std::getenv("FV_REMESH_SLIDE")) std::istringstream(s) >> slide.first >> slide.second;
   PlateRun run(threeD ? plate3dParameters(hPlate, hTip, hFar, depth ? std::stod(depth) : 10e-3)
                       : plateParameters(hPlate, hTip, hFar),
                24.0, pressure ? pressure : "cholmod",
-               threeD ? defaultLimits() : slabLimits());
+               threeD ? defaultLimits() : slabLimits(), slide);
   const Rotation r = turnThroughSixty(run, 0.04, dt ? std::stod(dt) : 1e-4);
   print(threeD ? "3-D duct" : "2-D slab", run, r);
   expectSound(r);
