@@ -27,6 +27,7 @@ add_library(fsi_fv STATIC
   patch/SymmetryCondition.cpp
   patch/VelocityInletCondition.cpp
   patch/WallCondition.cpp
+  patch/WindkesselCondition.cpp
   post/FvOutputs.cpp
   post/Loads.cpp
   post/PatchMeans.cpp

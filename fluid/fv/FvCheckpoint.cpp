@@ -98,6 +98,12 @@ void writeSolverState(common::ByteWriter& out, const FvSolver::State& s, const M
   out.f64(s.time);
   out.f64(s.dtOld);
   out.i64(s.steps);
+  out.section("fv-patch-states");
+  out.u64(s.patchStates.size());
+  for (const auto& [patch, values] : s.patchStates) {
+    out.text(patch);
+    out.reals(values);
+  }
 }
 
 FvSolver::State readSolverState(common::ByteReader& in, const MeshAt& meshAt) {
@@ -154,6 +160,13 @@ FvSolver::State readSolverState(common::ByteReader& in, const MeshAt& meshAt) {
   s.steps = in.i64();
   FSI_CHECK(std::isfinite(s.time) && std::isfinite(s.dtOld) && s.dtOld >= 0 && s.steps >= 0, in.name(),
             ": bad time ", s.time, ", last step ", s.dtOld, " or step count ", s.steps);
+  in.section("fv-patch-states");
+  const std::size_t states = in.count(in.left() / 16, "number of patch states");
+  for (std::size_t i = 0; i < states; ++i) {
+    std::string patch = in.text(4096);
+    FSI_CHECK(mesh.findPatch(patch) >= 0, in.name(), ": a state for patch '", patch, "', which the mesh has not");
+    s.patchStates[patch] = in.reals(common::ByteReader::npos); // checked by the condition it is for
+  }
   return s;
 }
 

@@ -29,6 +29,22 @@ Vec3 direction(const Config& c, const std::string& key, std::optional<Vec3> def)
   return v.normalized();
 }
 
+/// The `windkessel` sub-table of the pressure patch `base`.
+void readWindkessel(const Config& c, const std::string& base, PatchSpec& bc) {
+  const std::string w = base + ".windkessel";
+  FSI_CHECK(bc.type == PatchType::PressureOutlet, c.where(w), ": a Windkessel needs type = \"pressure_outlet\"");
+  for (const char* key : {"pressure", "pressure_table", "pressure_amplitude", "pressure_kind"})
+    FSI_CHECK(!c.has(base + "." + key), c.where(base + "." + key), ": the patch's pressure comes from its [",
+              w.substr(std::string("fluid.").size()), "] table; give one or the other");
+  WindkesselSpec k;
+  k.proximalResistance = c.real(w + ".proximal_resistance", std::nullopt, Range::closed(0.0, 1e15), "Pa s/m^3");
+  k.compliance = c.real(w + ".compliance", std::nullopt, Range::positive(), "m^3/Pa");
+  k.distalResistance = c.real(w + ".distal_resistance", std::nullopt, Range::positive(), "Pa s/m^3");
+  k.distalPressure = c.real(w + ".distal_pressure", 0.0, {}, "Pa");
+  k.initialPressure = c.real(w + ".initial_pressure", k.distalPressure, {}, "Pa");
+  bc.windkessel = k;
+}
+
 PatchSpec readPatch(const Config& c, const std::string& base) {
   PatchSpec bc;
   const std::string type = c.text(base + ".type", std::nullopt,
@@ -57,6 +73,11 @@ PatchSpec readPatch(const Config& c, const std::string& base) {
     }
   } else if (type == "pressure_inlet" || type == "pressure_outlet") {
     bc.type = type == "pressure_inlet" ? PatchType::PressureInlet : PatchType::PressureOutlet;
+    const auto subs = c.subsections(base);
+    if (std::find(subs.begin(), subs.end(), "windkessel") != subs.end()) {
+      readWindkessel(c, base, bc);
+      return bc;
+    }
     bc.totalPressure = c.text(base + ".pressure_kind", "static", {"static", "total"}) == "total";
     if (c.has(base + ".pressure_table")) {
       bc.pressureTable = std::make_shared<common::TimeTable>(common::TimeTable::read(

@@ -143,8 +143,29 @@ void FvSolver::setUpMesh(std::shared_ptr<const MeshMotion> motion, bool pressure
 
 FvSolver::~FvSolver() = default;
 
+std::map<std::string, std::vector<double>> FvSolver::patchStates() const {
+  std::map<std::string, std::vector<double>> states;
+  for (std::size_t pi = 0; pi < conditions_.size(); ++pi) {
+    std::vector<double> s = conditions_[pi]->state();
+    if (!s.empty()) states[mesh_->patches()[pi].name] = std::move(s);
+  }
+  return states;
+}
+
+void FvSolver::setPatchStates(const std::map<std::string, std::vector<double>>& states) {
+  for (const auto& [name, s] : states) conditions_[static_cast<std::size_t>(patchIndex(name))]->setState(s);
+}
+
 void FvSolver::buildConditions() {
   const Mesh& m = *mesh_;
+  // the conditions' own states carry over to a new mesh (the patches keep their names)
+  std::map<std::string, std::vector<double>> carried;
+  for (std::size_t pi = 0; pi < conditions_.size(); ++pi) {
+    std::vector<double> s = conditions_[pi]->state();
+    if (!s.empty()) carried[conditionPatches_[pi]] = std::move(s);
+  }
+  conditionPatches_.clear();
+  for (const Patch& patch : m.patches()) conditionPatches_.push_back(patch.name);
   // with a moving mesh the bodies' walls move with them; otherwise they are walls at rest
   std::vector<int> bodyOfPatch(m.patches().size(), -1);
   bodyWalls_.clear();
@@ -179,6 +200,7 @@ void FvSolver::buildConditions() {
       }
     }
   }
+  setPatchStates(carried);
 }
 
 int FvSolver::patchIndex(const std::string& name) const {
@@ -735,10 +757,19 @@ void FvSolver::endStep(double dt, StepReport& rep) {
     s_.sweptOld = s_.swept;
     std::fill(s_.swept.begin(), s_.swept.end(), 0.0);
   }
+  bool stateful = false; // the patches' outflows, to conditions with a state
+  for (std::size_t pi = 0; pi < conditions_.size(); ++pi) {
+    if (!conditions_[pi]->fixesPressure()) continue;
+    double outflow = 0.0;
+    for (int f = m.patches()[pi].start; f < m.patches()[pi].end(); ++f) outflow += s_.phi[f];
+    conditions_[pi]->endStep(outflow, t1, dt);
+    stateful = stateful || !conditions_[pi]->state().empty();
+  }
   s_.time = t1;
   s_.dtOld = dt;
   ++s_.steps;
   rep.time = t1;
+  if (stateful) updatePressureGradient(t1); // their pressure at t1 moved on with their state
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -746,6 +777,7 @@ void FvSolver::endStep(double dt, StepReport& rep) {
 
 FvSolver::State FvSolver::saveState() const {
   State s = s_;
+  s.patchStates = patchStates();
   if (motion_ || moving()) s.points = mesh_->points();
   s.pressureSolver = pressureSolver_->snapshot();
   return s;
@@ -767,6 +799,8 @@ void FvSolver::restoreState(const State& state) {
     s_.motion = motion_; // the one set up here when the state had none
   }
   for (std::size_t b = 0; b < bodyWalls_.size(); ++b) bodyWalls_[b]->setOmega(s_.bodies[b].omega);
+  setPatchStates(state.patchStates);
+  s_.patchStates.clear();
   if (geometry) {
     mesh_->setPoints(state.points);
     gradient_->update();

@@ -16,6 +16,7 @@
 #include "fluid/fv/patch/PatchCondition.hpp"
 
 #include <array>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -93,6 +94,7 @@ public:
     std::vector<BodyState> bodies;               ///< the bodies' angles and velocities
     PressureSolver::Snapshot pressureSolver;     ///< preconditioner in use and its reuse counters
     std::shared_ptr<const std::vector<Vec3>> pressureSetupPoints; ///< mesh points its factor or hierarchy was set up at [m]
+    std::map<std::string, std::vector<double>> patchStates; ///< the conditions' own states by patch (saveState() only)
   };
 
   /// Advances the solution from time() by dt [s] on the mesh as it is now.
@@ -221,6 +223,11 @@ private:
   FvSettings settings_;
   double nu_ = 0.0;
   std::vector<std::unique_ptr<PatchCondition>> conditions_; ///< per mesh patch
+  std::vector<std::string> conditionPatches_;              ///< the patch name of each condition
+  /// The conditions' own states by patch name (a Windkessel's pressures).
+  std::map<std::string, std::vector<double>> patchStates() const;
+  /// Sets the conditions' own states (a patch the mesh has not is an error).
+  void setPatchStates(const std::map<std::string, std::vector<double>>& states);
   std::vector<MovingWallCondition*> bodyWalls_;             ///< per body: its wall (owned by conditions_)
   std::shared_ptr<const MeshMotion> motion_;
   std::vector<double> referenceVolumes_; ///< cell volumes of the mesh as made (quality of a motion)

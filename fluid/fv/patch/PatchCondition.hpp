@@ -8,6 +8,8 @@
 #include "fluid/fv/Mesh.hpp"
 #include "fluid/fv/patch/PatchSpec.hpp"
 
+#include <vector>
+
 namespace fsi::fluid::fv {
 
 /// One boundary face as a condition sees it (geometry at the current time level).
@@ -55,6 +57,13 @@ public:
   /// Volume flux through the face [m^3/s] of a velocity field whose face value is ub and whose
   /// cell value extrapolated along the face is uExtrapolated.
   virtual double flux(const BoundaryFace& face, const Vec3& ub, const Vec3& uExtrapolated) const = 0;
+  /// Called at the end of a step of dt [s] to the time t [s] with the patch's total outflow
+  /// [m^3/s] (a condition with a state of its own advances it; the others ignore it).
+  virtual void endStep(double /*outflow*/, double /*t*/, double /*dt*/) {}
+  /// The condition's own state (empty for most), saved with the flow for a repeat or a restart.
+  virtual std::vector<double> state() const { return {}; }
+  /// Sets the state saved by state(); fsi::Error if it is not one of this condition's.
+  virtual void setState(const std::vector<double>& /*state*/) {}
 };
 
 } // namespace fsi::fluid::fv

@@ -5,6 +5,7 @@
 #include "fluid/fv/patch/SymmetryCondition.hpp"
 #include "fluid/fv/patch/VelocityInletCondition.hpp"
 #include "fluid/fv/patch/WallCondition.hpp"
+#include "fluid/fv/patch/WindkesselCondition.hpp"
 
 namespace fsi::fluid::fv {
 
@@ -13,7 +14,9 @@ std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec, double
   case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity, spec.meshSlideWithin);
   case PatchType::VelocityInlet: return std::make_unique<VelocityInletCondition>(spec);
   case PatchType::PressureInlet:
-  case PatchType::PressureOutlet: return std::make_unique<PressureCondition>(spec, density);
+  case PatchType::PressureOutlet:
+    if (spec.windkessel) return std::make_unique<WindkesselCondition>(spec, density);
+    return std::make_unique<PressureCondition>(spec, density);
   case PatchType::Symmetry: return std::make_unique<SymmetryCondition>();
   case PatchType::Empty: return std::make_unique<EmptyCondition>();
   }

@@ -23,6 +23,16 @@ enum class InletProfile {
   ParabolicDuct     ///< speed * (1 - s^2/R^2)(1 - q^2/R^2), s along `across`, q along normal x `across` (square duct)
 };
 
+/// Three-element Windkessel (RCR) at an outlet: p = P_c + R_p Q, C dP_c/dt = Q - (P_c - P_d) / R_d,
+/// Q the volume outflow through the patch.
+struct WindkesselSpec {
+  double proximalResistance = 0.0; ///< R_p [Pa s/m^3]
+  double compliance = 0.0;         ///< C [m^3/Pa]
+  double distalResistance = 0.0;   ///< R_d [Pa s/m^3]
+  double distalPressure = 0.0;     ///< P_d, the pressure downstream of R_d [Pa]
+  double initialPressure = 0.0;    ///< P_c at the start [Pa]
+};
+
 /// Configuration of one patch's condition (the values of its `[fluid.patches.<name>]` keys).
 struct PatchSpec {
   PatchType type = PatchType::Wall;                 ///< kind
@@ -40,6 +50,7 @@ struct PatchSpec {
   double angularFrequency = 0.0;                    ///< omega of the harmonic part [rad/s]
   double phase = 0.0;                               ///< phase of the harmonic part [rad]
   bool totalPressure = false;                       ///< pressure patch: the pressure is the total pressure where the flow enters
+  std::optional<WindkesselSpec> windkessel;         ///< pressure outlet: its pressure from a Windkessel (replaces pressure)
   double meshSlideWithin = 0.0;                     ///< wall: on a moving mesh its nodes this close to a body [m] slide along its planar parts
 
   /// True when pressure is imposed (pressure inlet/outlet).

@@ -17,6 +17,7 @@ add_executable(test_fluid_fv
   LoadsTest.cpp
   PressureDifferencesTest.cpp
   TotalPressureTest.cpp
+  WindkesselTest.cpp
   WomersleyTest.cpp
   ValveMeshTest.cpp
 )

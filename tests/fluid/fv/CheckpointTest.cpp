@@ -1,6 +1,7 @@
 // The fv model's checkpoint: after BDF2 steps, a model built anew from the same case and
 // restored from the checkpoint continues bit for bit (loads, flow rate, pressure drop, and the
-// fields' rows in forces.csv); a checkpoint of another mesh is refused.
+// fields' rows in forces.csv), also with a Windkessel outlet whose state it carries; a checkpoint
+// of another mesh is refused.
 #include "FvTestMeshes.hpp"
 
 #include "common/Config.hpp"
@@ -16,11 +17,12 @@ using fsi::common::Config;
 
 namespace {
 
-std::string channelCase() {
+/// The channel; `outlet` the keys of its outlet patch.
+std::string channelCase(const std::string& outlet = "pressure = 0.0\n") {
   return "[fluid]\nmodel = \"fv\"\nmesh = \"mesh.msh\"\ndensity = 1.0\nviscosity = 0.01\n"
          "flow_rate_patch = \"left\"\nupstream_patch = \"left\"\ndownstream_patch = \"right\"\n"
          "[fluid.patches.left]\ntype = \"velocity_inlet\"\nspeed = 1.0\n"
-         "[fluid.patches.right]\ntype = \"pressure_outlet\"\npressure = 0.0\n"
+         "[fluid.patches.right]\ntype = \"pressure_outlet\"\n" + outlet +
          "[fluid.patches.bottom]\ntype = \"wall\"\n[fluid.patches.top]\ntype = \"symmetry\"\n"
          "[fluid.patches.back]\ntype = \"empty\"\n[fluid.patches.front]\ntype = \"empty\"\n"
          "[fluid.bodies.plate]\npatch = \"bottom\"\naxis_point = [0.5, 0.0, 0.0]\naxis_direction = [0.0, 0.0, 1.0]\n"
@@ -39,12 +41,9 @@ FluidResult window(FluidModel& m, int k, double dt) {
   return r;
 }
 
-} // namespace
-
-TEST(FvCheckpoint, RestoredModelContinuesBitForBit) {
-  const auto dir = fsi::fluid::fv::test::scratchDir("fv_checkpoint");
-  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 10, 4, 1, 2.0, 0.5, 0.1);
-  const Config config = Config::fromString(channelCase(), dir / "case.toml");
+/// Windows of the case from the start, and again from a checkpoint written halfway: the same
+/// results bit for bit. Returns the checkpoint.
+std::string expectRestoredModelContinues(const Config& config) {
   const double dt = 0.05;
   const int windows = 8, at = 4;
   auto reference = makeFvFluidModel(config, {});
@@ -55,7 +54,7 @@ TEST(FvCheckpoint, RestoredModelContinuesBitForBit) {
   for (int k = 0; k < at; ++k) window(*first, k, dt);
   fsi::common::ByteWriter out;
   first->writeCheckpoint(out);
-  const std::string bytes = out.take();
+  std::string bytes = out.take();
   first.reset();
   // 40 cells, 10x4 + 11x4 + 10x5 ... faces: u, uOld, p per cell, four face arrays
   EXPECT_GT(bytes.size(), 7u * 40 * 8);
@@ -66,7 +65,8 @@ TEST(FvCheckpoint, RestoredModelContinuesBitForBit) {
   in.expectEnd();
   for (int k = at; k < windows; ++k) {
     const FluidResult r = window(*second, k, dt);
-    ASSERT_EQ(r.loads.size(), 1u);
+    EXPECT_EQ(r.loads.size(), 1u);
+    if (r.loads.size() != 1u) break;
     EXPECT_EQ(r.loads[0].momentPressure, expected[k].loads[0].momentPressure) << "window " << k;
     EXPECT_EQ(r.loads[0].momentViscous, expected[k].loads[0].momentViscous) << "window " << k;
     for (int c = 0; c < 3; ++c) EXPECT_EQ(r.loads[0].force[c], expected[k].loads[0].force[c]) << "window " << k;
@@ -75,6 +75,20 @@ TEST(FvCheckpoint, RestoredModelContinuesBitForBit) {
   }
   EXPECT_NE(expected[windows - 1].loads[0].momentViscous, expected[at].loads[0].momentViscous); // the flow develops
   EXPECT_EQ(second->bodyNames(), std::vector<std::string>{"plate"});
+  return bytes;
+}
+
+} // namespace
+
+TEST(FvCheckpoint, RestoredModelContinuesBitForBit) {
+  const auto dir = fsi::fluid::fv::test::scratchDir("fv_checkpoint");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 10, 4, 1, 2.0, 0.5, 0.1);
+  std::string bytes;
+  for (const std::string outlet : {"pressure = 0.0\n", "[fluid.patches.right.windkessel]\nproximal_resistance = 20.0\n"
+                                                        "compliance = 0.002\ndistal_resistance = 200.0\n"}) {
+    const std::string written = expectRestoredModelContinues(Config::fromString(channelCase(outlet), dir / "case.toml"));
+    if (bytes.empty()) bytes = written;
+  }
 
   // the same case on a finer mesh cannot take this state
   fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 12, 4, 1, 2.0, 0.5, 0.1);

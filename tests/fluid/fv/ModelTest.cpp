@@ -62,6 +62,25 @@ TEST(FvModel, CaseErrorsBeforeTheFirstStep) {
   std::string badRho = channelCase("mesh.msh");
   badRho.replace(badRho.find("density = 1.0"), 13, "density = -1.0");
   EXPECT_NE(errorOf(badRho, dir).find("density"), std::string::npos);
+  // a Windkessel: on an outlet only, instead of a pressure, with all three elements
+  const std::string rcr = "[fluid.patches.right.windkessel]\nproximal_resistance = 1.0\ncompliance = 0.1\n"
+                          "distal_resistance = 10.0\n";
+  std::string windkessel = channelCase("mesh.msh", rcr);
+  windkessel.replace(windkessel.find("pressure = 0.0\n"), 15, "");
+  EXPECT_EQ(errorOf(windkessel, dir), "");
+  const std::string both = errorOf(channelCase("mesh.msh", rcr), dir);
+  EXPECT_NE(both.find("[fluid.patches.right] pressure: the patch's pressure comes from its [patches.right.windkessel]"),
+            std::string::npos) << both;
+  std::string noCompliance = windkessel;
+  noCompliance.replace(noCompliance.find("compliance = 0.1\n"), 17, "");
+  const std::string missing = errorOf(noCompliance, dir);
+  EXPECT_NE(missing.find("compliance"), std::string::npos) << missing;
+  std::string onInlet = windkessel;
+  const std::string velocityInlet = "type = \"velocity_inlet\"\nspeed = 1.0";
+  onInlet.replace(onInlet.find(velocityInlet), velocityInlet.size(), "type = \"pressure_inlet\"\npressure = 1.0");
+  onInlet.replace(onInlet.find("[fluid.patches.right.windkessel]"), 32, "[fluid.patches.left.windkessel]");
+  const std::string inlet = errorOf(onInlet, dir);
+  EXPECT_NE(inlet.find("a Windkessel needs type = \"pressure_outlet\""), std::string::npos) << inlet;
 }
 
 TEST(FvModel, StandaloneWritesOutputs) {
