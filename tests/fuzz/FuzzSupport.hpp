@@ -16,14 +16,21 @@
 
 namespace fsi::fuzz {
 
-/// A folder of this process for the harness's files.
+/// A folder of this process for the harness's files, removed when the process exits normally
+/// (a crash leaves it with the input that caused it).
 inline const std::filesystem::path& scratch() {
-  static const std::filesystem::path dir = [] {
-    const auto d = std::filesystem::temp_directory_path() / ("fsi-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  struct Folder {
+    std::filesystem::path path;
+    Folder() : path(std::filesystem::temp_directory_path() / ("fsi-fuzz-" + std::to_string(::getpid()))) {
+      std::filesystem::create_directories(path);
+    }
+    ~Folder() {
+      std::error_code ignored;
+      std::filesystem::remove_all(path, ignored);
+    }
+  };
+  static const Folder folder;
+  return folder.path;
 }
 
 /// Writes `size` bytes to a file of the scratch folder and returns its path.

@@ -11,7 +11,8 @@ namespace fsi::fluid::fv::test {
 /// Element kind of a generated box mesh.
 enum class BoxCells { Tetrahedra, Hexahedra, Prisms };
 
-/// Fresh scratch folder for one test (removed and recreated).
+/// Fresh scratch folder for one test (removed and recreated); the process removes its folders at
+/// its end when every test passed, unless FSI_KEEP_SCRATCH is set.
 std::filesystem::path scratchDir(const std::string& name);
 
 /// Box [0,lx]x[0,ly]x[0,lz] with n cells per unit length... given per direction; patches
