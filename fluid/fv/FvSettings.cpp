@@ -158,6 +158,7 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   s.bdf2 = c.text("fluid.time_scheme", "bdf2", {"bdf2", "euler"}) == "bdf2";
   s.outerCorrectors = static_cast<int>(c.integer("fluid.outer_correctors", 1, Range::closed(1, 100)));
   s.nonOrthCorrectors = static_cast<int>(c.integer("fluid.non_orthogonal_correctors", 1, Range::closed(0, 10)));
+  s.nonOrthLimit = c.real("fluid.non_orthogonal_limit", 1.0, Range::closed(0.0, 1.0));
   s.momentumTolerance = c.real("fluid.momentum_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
   s.momentumMaxIterations = static_cast<int>(c.integer("fluid.momentum_max_iterations", 200, Range::closed(1, 1e6)));
   s.pressureSolver = c.text("fluid.pressure_solver", "auto", {"auto", "cholmod", "pcg", "amg"});

@@ -64,6 +64,7 @@ struct FvSettings {
   bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)
   int outerCorrectors = 1;                 ///< momentum/pressure outer iterations per step
   int nonOrthCorrectors = 1;               ///< extra pressure solves for the non-orthogonal correction
+  double nonOrthLimit = 1.0;               ///< psi of the limited non-orthogonal correction (1: not limited, 0: none)
   double momentumTolerance = 1e-8;         ///< BiCGSTAB relative tolerance
   int momentumMaxIterations = 200;         ///< BiCGSTAB iteration limit
   std::string pressureSolver = "auto";     ///< "cholmod", "pcg", "amg" or "auto" (cholmod up to cholmodMaxCells, else amg)

@@ -570,9 +570,18 @@ FvMatrix FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::Vec
   for (int k = 0; k < 3; ++k) { // one component at a time: one gradient field alive
     const GradField gradU = (*gradient_)(s_.u.col(k), ub_.col(k), outletVelocity);
     m.source.col(k) += fvc::convectionCorrection(mesh, convFlux, s_.u.col(k), gradU, settings_.convection);
-    if (settings_.nonOrthCorrectors > 0) m.source.col(k) += fvc::laplacianCorrection(mesh, nu_, gradU);
+    if (settings_.nonOrthCorrectors > 0) {
+      const Eigen::VectorXd uk = s_.u.col(k);
+      m.source.col(k) += fvc::laplacianCorrection(mesh, nu_, gradU, nonOrthLimit(uk));
+    }
   }
   return m;
+}
+
+fvc::NonOrthLimit FvSolver::nonOrthLimit(const Eigen::VectorXd& values) const {
+  const double psi = settings_.nonOrthLimit;
+  if (psi >= 1.0) return {};
+  return {&values, psi / (1.0 - psi)};
 }
 
 Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
@@ -689,7 +698,7 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
   for (int corr = 0; corr <= settings_.nonOrthCorrectors; ++corr) {
     Eigen::VectorXd rhs = -divStar;
     for (int f = nif; f < m.nFaces(); ++f) rhs[own[f]] += dca[f] * psiFixed[f - nif];
-    if (corr > 0) rhs += fvc::nonOrthFlux(m, gpsi, &kflux);
+    if (corr > 0) rhs += fvc::nonOrthFlux(m, gpsi, &kflux, nonOrthLimit(psi));
     const SolveStatus st = pressureSolver_->solve(rhs, psi);
     rep.pressure = st;
     if (!st.converged) rep.converged = false;

@@ -23,6 +23,11 @@
 
 namespace fsi::fluid::fv {
 
+namespace fvc {
+struct NonOrthLimit;
+}
+
+
 class MeshMotion;
 class MovingWallCondition;
 
@@ -213,6 +218,9 @@ private:
   /// Flux of a cell velocity field through every face: linear interpolation corrected to the face
   /// centre with the interpolated gradient on internal faces, the conditions' fluxes at the boundary.
   Eigen::VectorXd velocityFlux(const VectorField& u) const;
+  /// The limit of the explicit non-orthogonal corrections of a field with cell values `values`
+  /// (borrowed) from FvSettings::nonOrthLimit (none at 1).
+  fvc::NonOrthLimit nonOrthLimit(const Eigen::VectorXd& values) const;
   /// Rhie-Chow flux of the predicted velocity; `momentumDiag` is the diagonal of the momentum
   /// matrix (its part without the time term weights the carried-over Rhie-Chow flux).
   Eigen::VectorXd predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& momentumDiag) const;

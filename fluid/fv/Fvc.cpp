@@ -39,11 +39,12 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
   return src;
 }
 
-Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU) {
-  return gamma * nonOrthFlux(mesh, gradU);
+Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU, const NonOrthLimit& limit) {
+  return gamma * nonOrthFlux(mesh, gradU, nullptr, limit);
 }
 
-Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::VectorXd* faceFlux) {
+Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::VectorXd* faceFlux,
+                            const NonOrthLimit& limit) {
   Eigen::VectorXd s = Eigen::VectorXd::Zero(mesh.nCells());
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
@@ -52,7 +53,11 @@ Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::
   for (int f = 0; f < mesh.nInternalFaces(); ++f) {
     const int a = own[f], b = nei[f];
     const Vec3 g = (w[f] * cellGrad.row(a) + (1.0 - w[f]) * cellGrad.row(b)).transpose();
-    const double q = mesh.nonOrthCorrection(f).dot(g);
+    double q = mesh.nonOrthCorrection(f).dot(g);
+    if (limit.values) {
+      const double bound = limit.ratio * mesh.deltaCoeffArea()[f] * std::abs((*limit.values)[b] - (*limit.values)[a]);
+      q = std::clamp(q, -bound, bound);
+    }
     s[a] += q;
     s[b] -= q;
     if (faceFlux) (*faceFlux)[f] = q;

@@ -19,12 +19,23 @@ Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux);
 Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& flux,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const GradField& gradU,
                                      ConvectionScheme scheme);
+/// Limit on an explicit non-orthogonal correction (OpenFOAM's `limited` laplacian schemes): on
+/// each face it is at most `ratio` times the orthogonal part |S|^2/(d.S) |x_N - x_P| of the cell
+/// values `values`; ratio = psi / (1 - psi) for OpenFOAM's coefficient psi.
+struct NonOrthLimit {
+  const Eigen::VectorXd* values = nullptr; ///< the cell values, borrowed (none: no limit)
+  double ratio = 0.0;                      ///< the largest correction / orthogonal part
+};
+
 /// Explicit non-orthogonal part of -laplacian(gamma u) of one component (cell gradient gradU),
-/// moved to the right-hand side.
-Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU);
+/// moved to the right-hand side, limited by `limit` when it has values.
+Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU,
+                                    const NonOrthLimit& limit = {});
 /// Sum over each cell's internal faces of the outward flux k . grad(x)_f of the non-orthogonal
-/// correction vectors k with the cell gradients linearly interpolated to the face; the face
-/// values are written to `faceFlux` (all faces, zero at the boundary) when given.
-Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::VectorXd* faceFlux = nullptr);
+/// correction vectors k with the cell gradients linearly interpolated to the face, limited by
+/// `limit` when it has values; the face values are written to `faceFlux` (all faces, zero at the
+/// boundary) when given.
+Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::VectorXd* faceFlux = nullptr,
+                            const NonOrthLimit& limit = {});
 
 } // namespace fsi::fluid::fv::fvc

@@ -8,6 +8,7 @@ add_executable(test_fluid_fv
   MeshMotionTest.cpp
   MovingMeshTest.cpp
   MovingWallTest.cpp
+  NonOrthLimitTest.cpp
   MeshTest.cpp
   ModelTest.cpp
   CavityTest.cpp
