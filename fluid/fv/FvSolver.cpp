@@ -147,7 +147,7 @@ std::map<std::string, std::vector<double>> FvSolver::patchStates() const {
   std::map<std::string, std::vector<double>> states;
   for (std::size_t pi = 0; pi < conditions_.size(); ++pi) {
     std::vector<double> s = conditions_[pi]->state();
-    if (!s.empty()) states[mesh_->patches()[pi].name] = std::move(s);
+    if (!s.empty()) states[conditionPatches_[pi]] = std::move(s);
   }
   return states;
 }
@@ -159,11 +159,7 @@ void FvSolver::setPatchStates(const std::map<std::string, std::vector<double>>& 
 void FvSolver::buildConditions() {
   const Mesh& m = *mesh_;
   // the conditions' own states carry over to a new mesh (the patches keep their names)
-  std::map<std::string, std::vector<double>> carried;
-  for (std::size_t pi = 0; pi < conditions_.size(); ++pi) {
-    std::vector<double> s = conditions_[pi]->state();
-    if (!s.empty()) carried[conditionPatches_[pi]] = std::move(s);
-  }
+  const std::map<std::string, std::vector<double>> carried = patchStates();
   conditionPatches_.clear();
   for (const Patch& patch : m.patches()) conditionPatches_.push_back(patch.name);
   // with a moving mesh the bodies' walls move with them; otherwise they are walls at rest

@@ -27,7 +27,6 @@ namespace fvc {
 struct NonOrthLimit;
 }
 
-
 class MeshMotion;
 class MovingWallCondition;
 
@@ -218,6 +217,10 @@ private:
   /// Flux of a cell velocity field through every face: linear interpolation corrected to the face
   /// centre with the interpolated gradient on internal faces, the conditions' fluxes at the boundary.
   Eigen::VectorXd velocityFlux(const VectorField& u) const;
+  /// The conditions' own states by the names of their patches (a Windkessel's pressures).
+  std::map<std::string, std::vector<double>> patchStates() const;
+  /// Sets the conditions' own states (a patch the mesh has not is an error).
+  void setPatchStates(const std::map<std::string, std::vector<double>>& states);
   /// The limit of the explicit non-orthogonal corrections of a field with cell values `values`
   /// (borrowed) from FvSettings::nonOrthLimit (none at 1).
   fvc::NonOrthLimit nonOrthLimit(const Eigen::VectorXd& values) const;
@@ -232,10 +235,6 @@ private:
   double nu_ = 0.0;
   std::vector<std::unique_ptr<PatchCondition>> conditions_; ///< per mesh patch
   std::vector<std::string> conditionPatches_;              ///< the patch name of each condition
-  /// The conditions' own states by patch name (a Windkessel's pressures).
-  std::map<std::string, std::vector<double>> patchStates() const;
-  /// Sets the conditions' own states (a patch the mesh has not is an error).
-  void setPatchStates(const std::map<std::string, std::vector<double>>& states);
   std::vector<MovingWallCondition*> bodyWalls_;             ///< per body: its wall (owned by conditions_)
   std::shared_ptr<const MeshMotion> motion_;
   std::vector<double> referenceVolumes_; ///< cell volumes of the mesh as made (quality of a motion)

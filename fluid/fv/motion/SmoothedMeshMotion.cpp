@@ -19,6 +19,23 @@ namespace {
 /// Two face normals whose cross product is smaller than this belong to one plane.
 constexpr double kSameNormal = 1e-6;
 
+/// The nodes of the bodies' patches (each once); fsi::Error if there are none.
+std::vector<Vec3> bodyPoints(const Mesh& mesh, const std::vector<PatchMotion>& patches) {
+  std::vector<char> seen(mesh.points().size(), 0);
+  std::vector<Vec3> points;
+  for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
+    if (patches[pi].constraint != NodeConstraint::Body) continue;
+    for (int f = mesh.patches()[pi].start; f < mesh.patches()[pi].end(); ++f)
+      for (int v : mesh.faceNodes()[f])
+        if (!seen[v]) {
+          seen[v] = 1;
+          points.push_back(mesh.points()[v]);
+        }
+  }
+  FSI_CHECK(!points.empty(), "mesh motion: the bodies' patches have no nodes");
+  return points;
+}
+
 /// Adds the plane of normal `normal` of patch `patch` to a node's planes unless it is there.
 void addPlane(std::vector<std::pair<int, Vec3>>& planes, int patch, const Vec3& normal) {
   const auto same = [&](const auto& e) { return e.second.cross(normal).norm() < kSameNormal; };
@@ -30,13 +47,15 @@ void addPlane(std::vector<std::pair<int, Vec3>>& planes, int patch, const Vec3& 
 SmoothedMeshMotion::SmoothedMeshMotion(const Mesh& mesh, std::vector<BodySpec> bodies,
                                        const std::vector<PatchMotion>& patches, const MotionSpec& spec)
     : reference_(mesh.points()), bodies_(std::move(bodies)), rotationBlend_(spec.blend == "rotation") {
-  classifyNodes(mesh, patches);
-  solveBlend(mesh, spec);
+  const PointSearch bodyNodes(bodyPoints(mesh, patches));
+  classifyNodes(mesh, patches, bodyNodes);
+  solveBlend(mesh, spec, bodyNodes);
 }
 
 SmoothedMeshMotion::~SmoothedMeshMotion() = default;
 
-void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches) {
+void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches,
+                                       const PointSearch& bodyNodes) {
   const int n = static_cast<int>(reference_.size());
   bodyOf_.assign(static_cast<std::size_t>(n), -1);
   fixed_.assign(static_cast<std::size_t>(n), 0);
@@ -66,7 +85,7 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
     }
   }
   wallReach_.assign(static_cast<std::size_t>(n), 0.0);
-  if (nearOnly) addSlidingWalls(mesh, patches, planes);
+  if (nearOnly) addSlidingWalls(mesh, patches, bodyNodes, planes);
   slideStart_.assign(static_cast<std::size_t>(n) + 1, 0);
   for (int v = 0; v < n; ++v) {
     std::vector<Vec3> basis; // orthonormal normals of the node's planes
@@ -98,13 +117,8 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
 }
 
 void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches,
+                                         const PointSearch& bodyNodes,
                                          std::vector<std::vector<std::pair<int, Vec3>>>& planes) {
-  const int n = static_cast<int>(reference_.size());
-  std::vector<Vec3> bodyNodes;
-  for (int v = 0; v < n; ++v)
-    if (bodyOf_[v] >= 0) bodyNodes.push_back(reference_[v]);
-  FSI_CHECK(!bodyNodes.empty(), "mesh motion: the bodies' patches have no nodes");
-  const PointSearch search(bodyNodes);
   for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
     const PatchMotion& pm = patches[pi];
     if (pm.constraint != NodeConstraint::Slide || pm.slideWithin == std::numeric_limits<double>::infinity()) continue;
@@ -112,7 +126,7 @@ void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<Pat
       const Vec3 nf = mesh.faceAreas()[f].normalized();
       for (int v : mesh.faceNodes()[f]) {
         if (bodyOf_[v] >= 0) continue;
-        if (search.nearest(reference_[v]).second < pm.slideWithin * pm.slideWithin) {
+        if (bodyNodes.nearest(reference_[v]).second < pm.slideWithin * pm.slideWithin) {
           addPlane(planes[v], static_cast<int>(pi), nf);
           double& reach = wallReach_[v];
           reach = reach > 0.0 ? std::min(reach, pm.slideWithin) : pm.slideWithin;
@@ -124,7 +138,7 @@ void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<Pat
   }
 }
 
-void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
+void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec, const PointSearch& bodyNodes) {
   const int n = static_cast<int>(reference_.size());
   const int nb = static_cast<int>(bodies_.size());
   // edges of the faces (every cell edge is one)
@@ -140,11 +154,6 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   // distance of the edges to the bodies
-  std::vector<Vec3> bodyNodes;
-  for (int v = 0; v < n; ++v)
-    if (bodyOf_[v] >= 0) bodyNodes.push_back(reference_[v]);
-  FSI_CHECK(!bodyNodes.empty(), "mesh motion: the bodies' patches have no nodes");
-  const PointSearch search(bodyNodes);
   std::vector<double> weight(edges.size());
   const double q = spec.diffusivityExponent;
 #pragma omp parallel for schedule(static)
@@ -152,7 +161,7 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
     const Vec3& a = reference_[edges[e].first];
     const Vec3& b = reference_[edges[e].second];
     const double len2 = (b - a).squaredNorm();
-    const double d = std::max(std::sqrt(search.nearest(0.5 * (a + b)).second), std::sqrt(len2));
+    const double d = std::max(std::sqrt(bodyNodes.nearest(0.5 * (a + b)).second), std::sqrt(len2));
     weight[e] = std::pow(d, -q) / len2;
   }
   // unknowns: nodes neither on a body nor fixed (a node of no edge, which no cell uses, stays)
@@ -201,7 +210,7 @@ void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec) {
   }
   for (int v = 0; v < n; ++v)
     if (unknown[v] >= 0 && wallReach_[v] > 0.0) {
-      const double t = std::sqrt(search.nearest(reference_[v]).second) / wallReach_[v];
+      const double t = std::sqrt(bodyNodes.nearest(reference_[v]).second) / wallReach_[v];
       triplets.emplace_back(unknown[v], unknown[v], nodeWeight[v] * t * t / (1.0 - t));
     }
   Eigen::MatrixXd x = Eigen::MatrixXd::Zero(nu, nb * columns);

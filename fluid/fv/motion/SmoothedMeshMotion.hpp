@@ -12,6 +12,7 @@
 namespace fsi::fluid::fv {
 
 class NodeLaplacian;
+class PointSearch;
 
 /// Smoothed mesh motion. On the reference mesh the edge-graph Laplacian with weights
 /// (1 / max(d, |e|))^q / |e|^2 (d: distance of the edge's midpoint to the nearest body node,
@@ -42,14 +43,14 @@ public:
   const std::vector<double>& share(int body) const { return shares_[static_cast<std::size_t>(body)]; }
 
 private:
-  void classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches);
+  void classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches, const PointSearch& bodyNodes);
   /// Adds the planes of the sliding walls' nodes closer than their slide distance to a body, and
   /// fixes the other nodes of those walls.
-  void addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches,
+  void addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches, const PointSearch& bodyNodes,
                        std::vector<std::vector<std::pair<int, Vec3>>>& planes);
   /// Solves the smoothing problem for the Dirichlet values `values(body, node, column)` given
   /// on the body nodes (zero on fixed ones); returns one node field per column and body.
-  void solveBlend(const Mesh& mesh, const MotionSpec& spec);
+  void solveBlend(const Mesh& mesh, const MotionSpec& spec, const PointSearch& bodyNodes);
   /// Sets up the correction of the sliding walls (edges with their weights).
   void setUpWallCorrection(const std::vector<std::pair<int, int>>& edges, const std::vector<double>& weight);
   /// Displacement of node v for the rotations `rot` and turns `turn`, before the wall correction.

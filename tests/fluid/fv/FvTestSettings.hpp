@@ -29,6 +29,18 @@ inline FvSettings channelSettings(double h, double mu, double umax) {
   return s;
 }
 
+/// A box mesh whose sides are all symmetry planes (slip walls), `left` and `right` its ends, in a
+/// fluid of `density` [kg/m^3] and dynamic `viscosity` [Pa s].
+inline FvSettings slipChannelSettings(const PatchSpec& left, const PatchSpec& right, double density, double viscosity) {
+  FvSettings s;
+  s.density = density;
+  s.viscosity = viscosity;
+  PatchSpec slip;
+  slip.type = PatchType::Symmetry;
+  s.patches = {{"left", left}, {"right", right}, {"bottom", slip}, {"top", slip}, {"back", slip}, {"front", slip}};
+  return s;
+}
+
 /// The hinged-plate slab of plate.geo: inflow of `speed` [m/s] on "inlet", pressure outlet,
 /// walls, empty front and back; the body "plate" on its patch, hinged on the z axis, positive
 /// angles turning it from +y toward +x, at 30 deg in the mesh; the mesh follows by smoothing.

@@ -6,6 +6,7 @@
 // Both transients converge at second order in dt; the steady flow is U everywhere with zero
 // static pressure.
 #include "FvTestMeshes.hpp"
+#include "FvTestSettings.hpp"
 
 #include "fluid/fv/FvSolver.hpp"
 #include "fluid/fv/GmshReader.hpp"
@@ -23,19 +24,13 @@ namespace {
 constexpr double length = 1.0, p0 = 0.5, rho = 1.0; // U = 1 m/s
 
 FvSettings channelWithSlipWalls(bool total) {
-  FvSettings s;
-  s.density = rho;
-  s.viscosity = 0.01;
   PatchSpec inlet;
   inlet.type = PatchType::PressureInlet;
   inlet.pressure = p0;
   inlet.totalPressure = total;
   PatchSpec outlet;
   outlet.type = PatchType::PressureOutlet;
-  PatchSpec slip;
-  slip.type = PatchType::Symmetry;
-  s.patches = {{"left", inlet}, {"right", outlet}, {"bottom", slip}, {"top", slip}, {"back", slip}, {"front", slip}};
-  return s;
+  return test::slipChannelSettings(inlet, outlet, rho, 0.01);
 }
 
 double meanVelocity(const FvSolver& solver) { return solver.velocity().col(0).mean(); }

@@ -7,6 +7,7 @@
 //   pressure, first order in dt.
 // * A step repeated from a saved state is bit-identical, the Windkessel's pressure included.
 #include "FvTestMeshes.hpp"
+#include "FvTestSettings.hpp"
 
 #include "fluid/fv/FvSolver.hpp"
 #include "fluid/fv/GmshReader.hpp"
@@ -30,16 +31,10 @@ WindkesselSpec rcr(double rp, double c, double rd, double pd, double p0) { retur
 
 /// The box channel with slip walls, `inlet` on the left and a Windkessel outlet on the right.
 FvSettings channel(const PatchSpec& inlet, const WindkesselSpec& w) {
-  FvSettings s;
-  s.density = rho;
-  s.viscosity = 0.01;
   PatchSpec outlet;
   outlet.type = PatchType::PressureOutlet;
   outlet.windkessel = w;
-  PatchSpec slip;
-  slip.type = PatchType::Symmetry;
-  s.patches = {{"left", inlet}, {"right", outlet}, {"bottom", slip}, {"top", slip}, {"back", slip}, {"front", slip}};
-  return s;
+  return test::slipChannelSettings(inlet, outlet, rho, 0.01);
 }
 
 std::filesystem::path boxMesh() {
