@@ -3,6 +3,7 @@ add_library(fsi_common STATIC
   Config.cpp
   CsvWriter.cpp
   FaultInjection.cpp
+  LongOperation.cpp
   Log.cpp
   ProcessPhase.cpp
   TimeTable.cpp)

@@ -1,6 +1,7 @@
 #include "common/FaultInjection.hpp"
 
 #include "common/Log.hpp"
+#include "common/LongOperation.hpp"
 
 #include <chrono>
 #include <cstdlib>
@@ -23,6 +24,12 @@ bool faultRequested(const std::string& process, const std::string& fault, std::u
 void blockForever(const std::string& what) {
   logWarning("FSI_FAULT: ", what, " (a test asked for this fault)");
   for (;;) std::this_thread::sleep_for(std::chrono::hours(1));
+}
+
+void holdLongOperation(const std::string& what, double seconds) {
+  logWarning("FSI_FAULT: ", what, " (a test asked for this fault)");
+  const LongOperation remeshing("remeshing");
+  std::this_thread::sleep_for(std::chrono::duration<double>(seconds));
 }
 
 } // namespace fsi::common

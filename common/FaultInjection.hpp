@@ -4,7 +4,8 @@
 ///   FSI_FAULT="<process>:<fault>@<window>[,<process>:<fault>@<window>...]"
 /// with <process> one of coupler, fluid, structure and <fault> one of
 ///   hang             the solve of that window never returns (the heartbeat thread goes on),
-///   pause-checkpoint the process stops halfway through writing its checkpoint of that window.
+///   pause-checkpoint the process stops halfway through writing its checkpoint of that window,
+///   long-operation   the solve of that window first spends 3 s in a long operation ("remeshing").
 /// Without FSI_FAULT nothing changes.
 
 #include <cstdint>
@@ -17,5 +18,8 @@ bool faultRequested(const std::string& process, const std::string& fault, std::u
 
 /// Logs `what` as a requested fault and blocks the calling thread for good.
 [[noreturn]] void blockForever(const std::string& what);
+
+/// Logs `what` as a requested fault and spends `seconds` in a LongOperation named "remeshing".
+void holdLongOperation(const std::string& what, double seconds);
 
 } // namespace fsi::common

@@ -39,9 +39,14 @@ double DdsSolverLink::answerTimeout() const {
   return std::max(watchdog_.minTimeout, watchdog_.factor * longestAnswer_);
 }
 
-Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock::time_point sent) const {
+Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock::time_point sent,
+                                 std::optional<transport::Role> peer) const {
   const double seconds = answerTimeout();
   Deadline d;
+  d.peer = peer;
+  if (peer) d.peerSecondsAtStart = monitor_->peerActivity(*peer).seconds;
+  d.longOperationLimit = watchdog_.longOperationTimeout;
+  d.limitKey = "[watchdog] long_operation_timeout";
   d.at = sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   const bool automatic = watchdog_.timeout <= 0;
   d.message = [=, this] {
@@ -56,9 +61,11 @@ Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock:
   return d;
 }
 
-void DdsSolverLink::answered(Clock::time_point sent) {
+void DdsSolverLink::answered(Clock::time_point sent, const Deadline& deadline) {
   if (windowsMeasured_ < calibrationWindows)
-    longestAnswer_ = std::max(longestAnswer_, std::chrono::duration<double>(Clock::now() - sent).count());
+    longestAnswer_ =
+        std::max(longestAnswer_, std::chrono::duration<double>(Clock::now() - sent).count() -
+                                     transport::longOperationSeconds(deadline, *monitor_));
 }
 
 Command DdsSolverLink::command(const Step& step, transport::Role target, Action action) const {
@@ -71,20 +78,28 @@ Command DdsSolverLink::command(const Step& step, transport::Role target, Action 
   return c;
 }
 
-Kinematics DdsSolverLink::awaitKinematics(const Header& h, Clock::time_point sent) {
+Deadline DdsSolverLink::structureDeadline(const Header& h, Clock::time_point sent) const {
+  return deadline(processName(Role::Structure), h, sent, Role::Structure);
+}
+
+Deadline DdsSolverLink::fluidDeadline(const Header& h, Clock::time_point sent) const {
+  return deadline(processName(Role::Fluid), h, sent, Role::Fluid);
+}
+
+Kinematics DdsSolverLink::awaitKinematics(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto k = receive(
       *kinematics_, *monitor_,
       [&](const Kinematics& x) { return judgeAnswer(x.header, h, kinematicsProblem(x.bodies, bodies_)); },
-      rejectedKinematics_, deadline(processName(Role::Structure), h, sent));
-  answered(sent);
+      rejectedKinematics_, d);
+  answered(sent, d);
   return k;
 }
 
-Loads DdsSolverLink::awaitLoads(const Header& h, Clock::time_point sent) {
+Loads DdsSolverLink::awaitLoads(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto l = receive(
       *loads_, *monitor_, [&](const Loads& x) { return judgeAnswer(x.header, h, loadsMessageProblem(x, bodies_)); },
-      rejectedLoads_, deadline(processName(Role::Fluid), h, sent));
-  answered(sent);
+      rejectedLoads_, d);
+  answered(sent, d);
   return l;
 }
 
@@ -93,7 +108,7 @@ Kinematics DdsSolverLink::solveStructure(const Step& step, const std::vector<Bod
   c.loads = loads;
   const auto sent = Clock::now();
   commands_->write(c);
-  return awaitKinematics(c.header, sent);
+  return awaitKinematics(c.header, sent, structureDeadline(c.header, sent));
 }
 
 Loads DdsSolverLink::solveFluid(const Step& step, const std::vector<BodyKinematics>& kinematics) {
@@ -101,7 +116,7 @@ Loads DdsSolverLink::solveFluid(const Step& step, const std::vector<BodyKinemati
   c.kinematics = kinematics;
   const auto sent = Clock::now();
   commands_->write(c);
-  return awaitLoads(c.header, sent);
+  return awaitLoads(c.header, sent, fluidDeadline(c.header, sent));
 }
 
 std::pair<Kinematics, Loads> DdsSolverLink::solveStructureThenFluid(const Step& step,
@@ -113,8 +128,9 @@ std::pair<Kinematics, Loads> DdsSolverLink::solveStructureThenFluid(const Step& 
   const auto sent = Clock::now();
   commands_->write(s);
   commands_->write(f);
-  auto k = awaitKinematics(s.header, sent);
-  auto l = awaitLoads(f.header, sent);
+  const Deadline ds = structureDeadline(s.header, sent), df = fluidDeadline(f.header, sent);
+  auto k = awaitKinematics(s.header, sent, ds);
+  auto l = awaitLoads(f.header, sent, df);
   return {std::move(k), std::move(l)};
 }
 

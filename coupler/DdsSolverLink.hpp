@@ -9,6 +9,7 @@
 
 #include <chrono>
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace fsi::coupler {
@@ -40,13 +41,21 @@ public:
 
 private:
   transport::Command command(const Step& step, transport::Role target, transport::Action action) const;
-  /// Deadline of an answer of `who` to the command with header `h`, sent at `sent`.
+  /// Deadline of an answer of `who` to the command with header `h`, sent at `sent`; the long
+  /// operations `peer` reports meanwhile do not count.
   transport::Deadline deadline(const std::string& who, const transport::Header& h,
-                               std::chrono::steady_clock::time_point sent) const;
-  /// Records how long an answer took (the watchdog's automatic timeout learns from the first windows).
-  void answered(std::chrono::steady_clock::time_point sent);
-  transport::Kinematics awaitKinematics(const transport::Header& h, std::chrono::steady_clock::time_point sent);
-  transport::Loads awaitLoads(const transport::Header& h, std::chrono::steady_clock::time_point sent);
+                               std::chrono::steady_clock::time_point sent,
+                               std::optional<transport::Role> peer = std::nullopt) const;
+  /// Records how long an answer took, without its long operations (the watchdog's automatic
+  /// timeout learns from the first windows).
+  void answered(std::chrono::steady_clock::time_point sent, const transport::Deadline& deadline);
+  /// Deadlines of the structure's and the fluid's answers; their long operations do not count.
+  transport::Deadline structureDeadline(const transport::Header& h, std::chrono::steady_clock::time_point sent) const;
+  transport::Deadline fluidDeadline(const transport::Header& h, std::chrono::steady_clock::time_point sent) const;
+  transport::Kinematics awaitKinematics(const transport::Header& h, std::chrono::steady_clock::time_point sent,
+                                        const transport::Deadline& deadline);
+  transport::Loads awaitLoads(const transport::Header& h, std::chrono::steady_clock::time_point sent,
+                              const transport::Deadline& deadline);
 
   std::string runId_;
   std::vector<std::string> bodies_;

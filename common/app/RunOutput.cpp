@@ -35,6 +35,8 @@ RunSettings readRunSettings(const Config& config, const std::filesystem::path& o
   w.timeout = config.real("watchdog.timeout", 0.0, Range::closed(0.0, 86400.0), "s");
   w.factor = config.real("watchdog.factor", 20.0, Range::closed(1.0, 1e6));
   w.minTimeout = config.real("watchdog.min_timeout", 30.0, Range{0.0, 86400.0, true, false}, "s");
+  w.longOperationTimeout =
+      config.real("watchdog.long_operation_timeout", 3600.0, Range{0.0, 864000.0, true, false}, "s");
   return s;
 }
 

@@ -25,6 +25,7 @@ struct WatchdogSettings {
   double timeout = 0.0;      ///< seconds per answer; 0: automatic (see the README)
   double factor = 20.0;      ///< automatic: this many times the longest answer of the first windows
   double minTimeout = 30.0;  ///< automatic: never less than this [s]
+  double longOperationTimeout = 3600.0; ///< the longest one long operation (a remesh) of a solver may last [s]
 };
 
 /// Time windows, output folder, checkpoints and watchdog of a run.

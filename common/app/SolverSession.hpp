@@ -118,6 +118,8 @@ void serveCommands(const SessionSettings& settings, const char* outputTopic,
         acceptPending();
         if (faultRequested(key, "hang", cmd.header.window))
           blockForever(concat("the solve of window ", cmd.header.window, " does not return"));
+        if (faultRequested(key, "long-operation", cmd.header.window))
+          holdLongOperation(concat("the solve of window ", cmd.header.window, " reports 3 s of remeshing"), 3.0);
       }
       Output out = callbacks.solve(cmd);
       check.done(cmd);

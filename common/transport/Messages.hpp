@@ -97,6 +97,8 @@ struct Status {
   std::uint32_t window = 0;                  ///< last window done
   std::uint32_t iteration = 0;               ///< last iteration done
   std::string error;                         ///< error text when failed
+  std::string activity;                      ///< a long operation under way ("remeshing"), or ""
+  double activitySeconds = 0.0;              ///< total time in long operations, the current one included [s]
 };
 
 } // namespace fsi::transport

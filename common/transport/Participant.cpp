@@ -206,11 +206,14 @@ template <> struct Traits<Status> {
     c.window = m.window;
     c.iteration = m.iteration;
     c.error = cstr(m.error);
+    c.activity = cstr(m.activity);
+    c.activity_seconds = m.activitySeconds;
     return c;
   }
   static Status fromC(const C& c) {
     return Status{static_cast<Role>(c.sender), c.run_id ? c.run_id : "", static_cast<State>(c.state),
-                  c.window, c.iteration, c.error ? c.error : ""};
+                  c.window, c.iteration, c.error ? c.error : "", c.activity ? c.activity : "",
+                  c.activity_seconds};
   }
 };
 

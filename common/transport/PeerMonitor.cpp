@@ -2,6 +2,9 @@
 
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/LongOperation.hpp"
+
+#include <algorithm>
 
 #include <cstdlib>
 
@@ -42,6 +45,9 @@ void PeerMonitor::publish() {
     std::lock_guard lock(mutex_);
     copy = status_;
   }
+  const auto activity = common::longOperationStatus();
+  copy.activity = activity.what;
+  copy.activitySeconds = activity.seconds;
   writer_.write(copy);
 }
 
@@ -105,6 +111,9 @@ void PeerMonitor::run() {
       peer.state = s.state;
       peer.error = s.error;
       peer.lastSeen = std::chrono::steady_clock::now();
+      if (s.activity != peer.activity) peer.activitySince = peer.lastSeen;
+      peer.activity = s.activity;
+      peer.activitySeconds = std::max(peer.activitySeconds, s.activitySeconds);
     }
   }
 }
@@ -148,6 +157,43 @@ State PeerMonitor::peerState(transport::Role peer) const {
   std::lock_guard lock(mutex_);
   auto it = peers_.find(peer);
   return it == peers_.end() ? State::Starting : it->second.state;
+}
+
+PeerMonitor::Activity PeerMonitor::peerActivity(transport::Role peer) const {
+  std::lock_guard lock(mutex_);
+  auto it = peers_.find(peer);
+  if (it == peers_.end()) return {};
+  const Peer& p = it->second;
+  const double current =
+      p.activity.empty() ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - p.activitySince).count();
+  return Activity{p.activity, p.activitySeconds, current};
+}
+
+double longOperationSeconds(const Deadline& deadline, const PeerMonitor& monitor) {
+  if (!deadline.peer) return 0.0;
+  return std::max(0.0, monitor.peerActivity(*deadline.peer).seconds - deadline.peerSecondsAtStart);
+}
+
+void checkDeadline(const Deadline& deadline, const PeerMonitor& monitor) {
+  const auto now = std::chrono::steady_clock::now();
+  if (now <= deadline.at) return;
+  double moved = 0.0;
+  if (deadline.peer) {
+    const PeerMonitor::Activity a = monitor.peerActivity(*deadline.peer);
+    if (!a.what.empty()) {
+      FSI_CHECK(a.current <= deadline.longOperationLimit, processName(*deadline.peer), " has been ", a.what, " for ",
+                a.current, " s, longer than ", deadline.limitKey, " = ", deadline.longOperationLimit,
+                " s: the run stops");
+      return;
+    }
+    moved = std::max(0.0, a.seconds - deadline.peerSecondsAtStart);
+    if (now <= deadline.at + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(moved)))
+      return;
+  }
+  throw Error(moved > 0 ? common::concat(deadline.message(), " (the deadline was moved by the ", moved,
+                                         " s it spent in long operations)")
+                        : deadline.message());
 }
 
 void PeerMonitor::waitForPeers(State state) const {

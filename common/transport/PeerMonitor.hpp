@@ -10,6 +10,8 @@
 #include <atomic>
 #include <chrono>
 #include <functional>
+#include <limits>
+#include <optional>
 #include <string>
 #include <map>
 #include <mutex>
@@ -46,6 +48,14 @@ public:
   void check(bool finishedIsError = true) const;
   /// Last state heard from a peer (Starting if never heard).
   State peerState(transport::Role peer) const;
+  /// A peer's long operations, as its last heartbeat gave them.
+  struct Activity {
+    std::string what;      ///< the long operation under way, "" when none is
+    double seconds = 0.0;  ///< the peer's total time in long operations [s]
+    double current = 0.0;  ///< how long the one under way has lasted, as seen here [s]
+  };
+  /// The last long-operation report heard from a peer.
+  Activity peerActivity(transport::Role peer) const;
   /// Waits until every peer reports at least `state` (in Starting < Ready < Running < Finished order),
   /// calling check() meanwhile; a Failed peer throws.
   void waitForPeers(State state) const;
@@ -58,6 +68,9 @@ private:
     State state = State::Starting;
     std::string error;
     std::chrono::steady_clock::time_point lastSeen;
+    std::string activity;
+    double activitySeconds = 0.0;
+    std::chrono::steady_clock::time_point activitySince; ///< when `activity` was first heard
   };
   void run();
   void publish();
@@ -78,11 +91,22 @@ private:
   std::thread thread_;
 };
 
-/// A time by which an awaited sample must have arrived, and what to say when it has not.
+/// A time by which an awaited sample must have arrived, and what to say when it has not. When a
+/// peer is named, the time it reports in long operations (remeshing) after the wait began moves
+/// the deadline later, and one long operation may last up to `longOperationLimit`.
 struct Deadline {
   std::chrono::steady_clock::time_point at = std::chrono::steady_clock::time_point::max(); ///< none by default
   std::function<std::string()> message; ///< the error text once `at` has passed
+  std::optional<transport::Role> peer;  ///< whose long operations do not count (none by default)
+  double peerSecondsAtStart = 0.0;      ///< that peer's long-operation total when the wait began [s]
+  double longOperationLimit = std::numeric_limits<double>::infinity(); ///< [s]
+  std::string limitKey;                 ///< the setting that gives the limit, for the message
 };
+
+/// Throws fsi::Error when `deadline` has passed, its peer's long operations counted out.
+void checkDeadline(const Deadline& deadline, const PeerMonitor& monitor);
+/// Seconds `peer` has spent in long operations since `deadline` began its wait (0 without a peer).
+double longOperationSeconds(const Deadline& deadline, const PeerMonitor& monitor);
 
 /// Takes samples from `reader` until `judge(sample)` accepts one, checking the peers (and the
 /// deadline) whenever nothing arrives for a short while. Samples judged Skip are dropped
@@ -99,7 +123,7 @@ T receive(Reader<T>& reader, const PeerMonitor& monitor, Judge&& judge, Rejectio
       continue;
     }
     monitor.check();
-    if (std::chrono::steady_clock::now() > deadline.at) throw Error(deadline.message());
+    checkDeadline(deadline, monitor);
   }
 }
 

@@ -106,7 +106,7 @@ Sender senderOf(Participant& p, const std::string& runId, const std::string& kin
   if (kind == "report-foreign-run") return reportOf(foreign);
   if (kind == "report-later-step") return reportOf(future);
   if (kind == "status-failed")
-    return publish<Status>(p, topics::status, constant(Status{Role::Fluid, runId, State::Failed, 0, 0, "injected failure"}));
+    return publish<Status>(p, topics::status, constant(Status{Role::Fluid, runId, State::Failed, 0, 0, "injected failure", "", 0.0}));
   if (kind == "loads-awaited")
     return publish<Loads>(p, topics::loads, [runId](long k) {
       auto l = loads();

@@ -2,6 +2,7 @@
 
 #include "common/Error.hpp"
 #include "common/Log.hpp"
+#include "common/LongOperation.hpp"
 #include "fluid/fv/remesh/FieldTransfer.hpp"
 
 #include <algorithm>
@@ -57,6 +58,7 @@ GeometryParameters Remesher::parametersAt(const std::vector<double>& angles) con
 }
 
 RemeshRecord Remesher::remesh(FvSolver& solver, double dt) {
+  const common::LongOperation remeshing("remeshing"); // the coupler does not count it against the answer deadline
   RemeshRecord r;
   r.time = solver.time();
   for (const BodyState& b : solver.bodies()) r.angles.push_back(b.angle);
