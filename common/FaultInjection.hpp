@@ -5,13 +5,17 @@
 /// with <process> one of coupler, fluid, structure and <fault> one of
 ///   hang             the solve of that window never returns (the heartbeat thread goes on),
 ///   pause-checkpoint the process stops halfway through writing its checkpoint of that window,
-///   long-operation   the solve of that window first spends 3 s in a long operation ("remeshing").
+///   long-operation   the solve of that window first spends longOperationFaultSeconds in a long
+///                    operation ("remeshing").
 /// Without FSI_FAULT nothing changes.
 
 #include <cstdint>
 #include <string>
 
 namespace fsi::common {
+
+/// Seconds the long-operation fault spends in its long operation.
+inline constexpr double longOperationFaultSeconds = 3.0;
 
 /// True when FSI_FAULT asks `process` for `fault` at `window`.
 bool faultRequested(const std::string& process, const std::string& fault, std::uint32_t window);

@@ -43,8 +43,11 @@ LongOperation::~LongOperation() {
 LongOperationStatus longOperationStatus() {
   Registry& r = registry();
   std::lock_guard lock(r.mutex);
-  LongOperationStatus s{r.what, r.done};
-  if (r.depth > 0) s.seconds += std::chrono::duration<double>(Clock::now() - r.started).count();
+  LongOperationStatus s{r.what, r.done, 0.0};
+  if (r.depth > 0) {
+    s.current = std::chrono::duration<double>(Clock::now() - r.started).count();
+    s.seconds += s.current;
+  }
   return s;
 }
 

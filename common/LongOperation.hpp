@@ -23,6 +23,7 @@ public:
 struct LongOperationStatus {
   std::string what;      ///< the operation under way, "" when none is
   double seconds = 0.0;  ///< total time spent in long operations, the current one included [s]
+  double current = 0.0;  ///< how long the operation under way has lasted [s]
 };
 
 /// The status now (safe to call from any thread).

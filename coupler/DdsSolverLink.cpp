@@ -3,6 +3,7 @@
 #include "common/Log.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace fsi::coupler {
 
@@ -44,9 +45,9 @@ Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock:
   const double seconds = answerTimeout();
   Deadline d;
   d.peer = peer;
-  if (peer) d.peerSecondsAtStart = monitor_->peerActivity(*peer).seconds;
+  if (peer) d.peerSecondsAtStart = longOperationTotal_.at(*peer);
   d.longOperationLimit = watchdog_.longOperationTimeout;
-  d.limitKey = "[watchdog] long_operation_timeout";
+  d.step = stepText(h);
   d.at = sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   const bool automatic = watchdog_.timeout <= 0;
   d.message = [=, this] {
@@ -61,12 +62,22 @@ Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock:
   return d;
 }
 
-void DdsSolverLink::answered(Clock::time_point sent, const Deadline& deadline) {
+void DdsSolverLink::answered(Clock::time_point sent, const Deadline& deadline, double longOperationTotal) {
+  const double inLongOperations = std::max(0.0, longOperationTotal - deadline.peerSecondsAtStart);
+  if (deadline.peer) longOperationTotal_[*deadline.peer] = std::max(longOperationTotal_[*deadline.peer], longOperationTotal);
   if (windowsMeasured_ < calibrationWindows)
     longestAnswer_ =
-        std::max(longestAnswer_, std::chrono::duration<double>(Clock::now() - sent).count() -
-                                     transport::longOperationSeconds(deadline, *monitor_));
+        std::max(longestAnswer_, std::chrono::duration<double>(Clock::now() - sent).count() - inLongOperations);
 }
+
+namespace {
+/// What is wrong with the long-operation total an answer reports ("" when nothing is).
+std::string longOperationProblem(double seconds) {
+  return std::isfinite(seconds) && seconds >= 0.0 && seconds < 1e9
+             ? ""
+             : common::concat("its long-operation time ", seconds, " s is not a finite non-negative number");
+}
+} // namespace
 
 Command DdsSolverLink::command(const Step& step, transport::Role target, Action action) const {
   Command c;
@@ -89,17 +100,24 @@ Deadline DdsSolverLink::fluidDeadline(const Header& h, Clock::time_point sent) c
 Kinematics DdsSolverLink::awaitKinematics(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto k = receive(
       *kinematics_, *monitor_,
-      [&](const Kinematics& x) { return judgeAnswer(x.header, h, kinematicsProblem(x.bodies, bodies_)); },
+      [&](const Kinematics& x) {
+        const std::string problem = kinematicsProblem(x.bodies, bodies_);
+        return judgeAnswer(x.header, h, problem.empty() ? longOperationProblem(x.longOperationSeconds) : problem);
+      },
       rejectedKinematics_, d);
-  answered(sent, d);
+  answered(sent, d, k.longOperationSeconds);
   return k;
 }
 
 Loads DdsSolverLink::awaitLoads(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto l = receive(
-      *loads_, *monitor_, [&](const Loads& x) { return judgeAnswer(x.header, h, loadsMessageProblem(x, bodies_)); },
+      *loads_, *monitor_,
+      [&](const Loads& x) {
+        const std::string problem = loadsMessageProblem(x, bodies_);
+        return judgeAnswer(x.header, h, problem.empty() ? longOperationProblem(x.longOperationSeconds) : problem);
+      },
       rejectedLoads_, d);
-  answered(sent, d);
+  answered(sent, d, l.longOperationSeconds);
   return l;
 }
 

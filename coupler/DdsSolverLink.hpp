@@ -8,6 +8,7 @@
 #include "coupler/SolverLink.hpp"
 
 #include <chrono>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,9 +47,10 @@ private:
   transport::Deadline deadline(const std::string& who, const transport::Header& h,
                                std::chrono::steady_clock::time_point sent,
                                std::optional<transport::Role> peer = std::nullopt) const;
-  /// Records how long an answer took, without its long operations (the watchdog's automatic
-  /// timeout learns from the first windows).
-  void answered(std::chrono::steady_clock::time_point sent, const transport::Deadline& deadline);
+  /// Records how long an answer took, without the long operations it reports (`longOperationTotal`,
+  /// the solver's total in them; the watchdog's automatic timeout learns from the first windows).
+  void answered(std::chrono::steady_clock::time_point sent, const transport::Deadline& deadline,
+                double longOperationTotal);
   /// Deadlines of the structure's and the fluid's answers; their long operations do not count.
   transport::Deadline structureDeadline(const transport::Header& h, std::chrono::steady_clock::time_point sent) const;
   transport::Deadline fluidDeadline(const transport::Header& h, std::chrono::steady_clock::time_point sent) const;
@@ -68,6 +70,8 @@ private:
   std::unique_ptr<transport::Reader<transport::CheckpointReport>> reports_;
   transport::RejectionLog rejectedKinematics_{"Kinematics sample"}, rejectedLoads_{"Loads sample"},
       rejectedReports_{"CheckpointReport sample"};
+  std::map<transport::Role, double> longOperationTotal_{{transport::Role::Fluid, 0.0},
+                                                        {transport::Role::Structure, 0.0}}; // as last answered [s]
   int windowsMeasured_ = 0;     // windows whose answer times calibrate the automatic timeout
   double longestAnswer_ = 0.0;  // longest answer in them [s]
 };

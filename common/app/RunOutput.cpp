@@ -36,7 +36,7 @@ RunSettings readRunSettings(const Config& config, const std::filesystem::path& o
   w.factor = config.real("watchdog.factor", 20.0, Range::closed(1.0, 1e6));
   w.minTimeout = config.real("watchdog.min_timeout", 30.0, Range{0.0, 86400.0, true, false}, "s");
   w.longOperationTimeout =
-      config.real("watchdog.long_operation_timeout", 3600.0, Range{0.0, 864000.0, true, false}, "s");
+      config.real("watchdog.long_operation_timeout", 3600.0, Range::leftOpen(0.0, 864000.0), "s");
   return s;
 }
 

@@ -6,6 +6,7 @@
 
 #include "common/FaultInjection.hpp"
 #include "common/Log.hpp"
+#include "common/LongOperation.hpp"
 #include "common/ProcessPhase.hpp"
 #include "common/app/CommandCheck.hpp"
 #include "common/app/ProcessOptions.hpp"
@@ -119,12 +120,15 @@ void serveCommands(const SessionSettings& settings, const char* outputTopic,
         if (faultRequested(key, "hang", cmd.header.window))
           blockForever(concat("the solve of window ", cmd.header.window, " does not return"));
         if (faultRequested(key, "long-operation", cmd.header.window))
-          holdLongOperation(concat("the solve of window ", cmd.header.window, " reports 3 s of remeshing"), 3.0);
+          holdLongOperation(concat("the solve of window ", cmd.header.window, " reports ", longOperationFaultSeconds,
+                                   " s of remeshing"),
+                            longOperationFaultSeconds);
       }
       Output out = callbacks.solve(cmd);
       check.done(cmd);
       unaccepted = cmd;
       out.header = cmd.header;
+      out.longOperationSeconds = longOperationStatus().seconds; // the coupler does not count them
       output.write(out);
       monitor.report(State::Running, cmd.header.window, cmd.header.iteration);
     }

@@ -69,6 +69,7 @@ struct Command {
 struct Kinematics {
   Header header;                       ///< run, window, iteration
   std::vector<BodyKinematics> bodies;  ///< one entry per body
+  double longOperationSeconds = 0.0;   ///< the sender's total time in long operations [s]
 };
 
 /// Fluid output at the end of the window.
@@ -77,6 +78,7 @@ struct Loads {
   std::vector<BodyLoads> bodies;  ///< one entry per body
   double flowRate = 0.0;          ///< volume flow rate through the valve [m^3/s]
   double pressureDrop = 0.0;      ///< transvalvular pressure difference [Pa]
+  double longOperationSeconds = 0.0; ///< the sender's total time in long operations [s]
 };
 
 /// A solver's answer to a Checkpoint command.
@@ -99,6 +101,7 @@ struct Status {
   std::string error;                         ///< error text when failed
   std::string activity;                      ///< a long operation under way ("remeshing"), or ""
   double activitySeconds = 0.0;              ///< total time in long operations, the current one included [s]
+  double activityElapsed = 0.0;              ///< how long the long operation under way has lasted [s]
 };
 
 } // namespace fsi::transport

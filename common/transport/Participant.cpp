@@ -152,9 +152,12 @@ template <> struct Traits<Kinematics> {
     C c{};
     c.header = transport::toC(m.header);
     fillSeq(c.bodies, s.k, m.bodies);
+    c.long_operation_seconds = m.longOperationSeconds;
     return c;
   }
-  static Kinematics fromC(const C& c) { return Kinematics{transport::fromC(c.header), readSeq<BodyKinematics>(c.bodies)}; }
+  static Kinematics fromC(const C& c) {
+    return Kinematics{transport::fromC(c.header), readSeq<BodyKinematics>(c.bodies), c.long_operation_seconds};
+  }
 };
 
 template <> struct Traits<Loads> {
@@ -167,10 +170,12 @@ template <> struct Traits<Loads> {
     fillSeq(c.bodies, s.l, m.bodies);
     c.flow_rate = m.flowRate;
     c.pressure_drop = m.pressureDrop;
+    c.long_operation_seconds = m.longOperationSeconds;
     return c;
   }
   static Loads fromC(const C& c) {
-    return Loads{transport::fromC(c.header), readSeq<BodyLoads>(c.bodies), c.flow_rate, c.pressure_drop};
+    return Loads{transport::fromC(c.header), readSeq<BodyLoads>(c.bodies), c.flow_rate, c.pressure_drop,
+                 c.long_operation_seconds};
   }
 };
 
@@ -208,12 +213,13 @@ template <> struct Traits<Status> {
     c.error = cstr(m.error);
     c.activity = cstr(m.activity);
     c.activity_seconds = m.activitySeconds;
+    c.activity_elapsed = m.activityElapsed;
     return c;
   }
   static Status fromC(const C& c) {
     return Status{static_cast<Role>(c.sender), c.run_id ? c.run_id : "", static_cast<State>(c.state),
                   c.window, c.iteration, c.error ? c.error : "", c.activity ? c.activity : "",
-                  c.activity_seconds};
+                  c.activity_seconds, c.activity_elapsed};
   }
 };
 

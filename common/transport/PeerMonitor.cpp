@@ -5,6 +5,7 @@
 #include "common/LongOperation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <cstdlib>
 
@@ -40,6 +41,7 @@ PeerMonitor::~PeerMonitor() {
 }
 
 void PeerMonitor::publish() {
+  std::lock_guard publishing(publishMutex_);
   Status copy;
   {
     std::lock_guard lock(mutex_);
@@ -48,6 +50,7 @@ void PeerMonitor::publish() {
   const auto activity = common::longOperationStatus();
   copy.activity = activity.what;
   copy.activitySeconds = activity.seconds;
+  copy.activityElapsed = activity.current;
   writer_.write(copy);
 }
 
@@ -102,6 +105,12 @@ void PeerMonitor::run() {
         foreign_.reject(common::concat("it belongs to another run (\"", s.runId.substr(0, 80), "\")"));
         continue;
       }
+      if (!(std::isfinite(s.activitySeconds) && s.activitySeconds >= 0.0 && std::isfinite(s.activityElapsed) &&
+            s.activityElapsed >= 0.0 && s.activityElapsed <= s.activitySeconds)) {
+        foreign_.reject(common::concat("its long-operation times (", s.activitySeconds, " s, ", s.activityElapsed,
+                                       " s) are not finite, negative or inconsistent"));
+        continue;
+      }
       std::lock_guard lock(mutex_);
       auto it = peers_.find(s.sender);
       if (it == peers_.end()) continue;
@@ -111,9 +120,9 @@ void PeerMonitor::run() {
       peer.state = s.state;
       peer.error = s.error;
       peer.lastSeen = std::chrono::steady_clock::now();
-      if (s.activity != peer.activity) peer.activitySince = peer.lastSeen;
       peer.activity = s.activity;
       peer.activitySeconds = std::max(peer.activitySeconds, s.activitySeconds);
+      peer.activityElapsed = s.activityElapsed;
     }
   }
 }
@@ -165,35 +174,36 @@ PeerMonitor::Activity PeerMonitor::peerActivity(transport::Role peer) const {
   if (it == peers_.end()) return {};
   const Peer& p = it->second;
   const double current =
-      p.activity.empty() ? 0.0 : std::chrono::duration<double>(std::chrono::steady_clock::now() - p.activitySince).count();
+      p.activity.empty()
+          ? 0.0
+          : p.activityElapsed + std::chrono::duration<double>(std::chrono::steady_clock::now() - p.lastSeen).count();
   return Activity{p.activity, p.activitySeconds, current};
-}
-
-double longOperationSeconds(const Deadline& deadline, const PeerMonitor& monitor) {
-  if (!deadline.peer) return 0.0;
-  return std::max(0.0, monitor.peerActivity(*deadline.peer).seconds - deadline.peerSecondsAtStart);
 }
 
 void checkDeadline(const Deadline& deadline, const PeerMonitor& monitor) {
   const auto now = std::chrono::steady_clock::now();
-  if (now <= deadline.at) return;
   double moved = 0.0;
   if (deadline.peer) {
     const PeerMonitor::Activity a = monitor.peerActivity(*deadline.peer);
-    if (!a.what.empty()) {
-      FSI_CHECK(a.current <= deadline.longOperationLimit, processName(*deadline.peer), " has been ", a.what, " for ",
-                a.current, " s, longer than ", deadline.limitKey, " = ", deadline.longOperationLimit,
-                " s: the run stops");
-      return;
-    }
-    moved = std::max(0.0, a.seconds - deadline.peerSecondsAtStart);
+    FSI_CHECK(a.what.empty() || a.current <= deadline.longOperationLimit, processName(*deadline.peer),
+              " has been ", a.what, " for ", a.current, " s in ", deadline.step,
+              ", longer than [watchdog] long_operation_timeout = ", deadline.longOperationLimit, " s: the run stops");
+    if (now <= deadline.at) return;
+    if (!a.what.empty()) return;
+    // at most a day: a deadline moved further would overflow the clock
+    moved = std::clamp(a.seconds - deadline.peerSecondsAtStart, 0.0, 86400.0);
     if (now <= deadline.at + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                  std::chrono::duration<double>(moved)))
       return;
   }
-  throw Error(moved > 0 ? common::concat(deadline.message(), " (the deadline was moved by the ", moved,
-                                         " s it spent in long operations)")
-                        : deadline.message());
+  if (now <= deadline.at) return;
+  if (moved <= 0) throw Error(deadline.message());
+  const std::string text = deadline.message();
+  const auto stops = text.rfind("; the run stops");
+  throw Error(stops == std::string::npos
+                  ? common::concat(text, " (the deadline moved by ", moved, " s of long operations)")
+                  : common::concat(text.substr(0, stops), " (the deadline moved by ", moved, " s of long operations)",
+                                   text.substr(stops)));
 }
 
 void PeerMonitor::waitForPeers(State state) const {

@@ -70,7 +70,7 @@ private:
     std::chrono::steady_clock::time_point lastSeen;
     std::string activity;
     double activitySeconds = 0.0;
-    std::chrono::steady_clock::time_point activitySince; ///< when `activity` was first heard
+    double activityElapsed = 0.0; ///< as of lastSeen
   };
   void run();
   void publish();
@@ -83,6 +83,7 @@ private:
   Writer<Status> writer_;
   Reader<Status> reader_;
   mutable std::mutex mutex_;
+  std::mutex publishMutex_; ///< one publication at a time, so that a newer status is not overtaken
   Status status_;
   std::map<transport::Role, Peer> peers_;
   std::chrono::steady_clock::time_point started_;
@@ -92,21 +93,20 @@ private:
 };
 
 /// A time by which an awaited sample must have arrived, and what to say when it has not. When a
-/// peer is named, the time it reports in long operations (remeshing) after the wait began moves
-/// the deadline later, and one long operation may last up to `longOperationLimit`.
+/// peer is named, the time its heartbeat reports in long operations (remeshing) after the wait
+/// began moves the deadline later, and one long operation may last up to `longOperationLimit`.
 struct Deadline {
   std::chrono::steady_clock::time_point at = std::chrono::steady_clock::time_point::max(); ///< none by default
   std::function<std::string()> message; ///< the error text once `at` has passed
   std::optional<transport::Role> peer;  ///< whose long operations do not count (none by default)
   double peerSecondsAtStart = 0.0;      ///< that peer's long-operation total when the wait began [s]
-  double longOperationLimit = std::numeric_limits<double>::infinity(); ///< [s]
-  std::string limitKey;                 ///< the setting that gives the limit, for the message
+  double longOperationLimit = std::numeric_limits<double>::infinity(); ///< [s], [watchdog] long_operation_timeout
+  std::string step;                     ///< the awaited step, for the messages ("window 5 iteration 0")
 };
 
-/// Throws fsi::Error when `deadline` has passed, its peer's long operations counted out.
+/// Throws fsi::Error when `deadline` has passed, its peer's long operations counted out, or when
+/// the peer's long operation under way has lasted longer than the deadline's limit.
 void checkDeadline(const Deadline& deadline, const PeerMonitor& monitor);
-/// Seconds `peer` has spent in long operations since `deadline` began its wait (0 without a peer).
-double longOperationSeconds(const Deadline& deadline, const PeerMonitor& monitor);
 
 /// Takes samples from `reader` until `judge(sample)` accepts one, checking the peers (and the
 /// deadline) whenever nothing arrives for a short while. Samples judged Skip are dropped

@@ -74,10 +74,10 @@ Sender senderOf(Participant& p, const std::string& runId, const std::string& kin
   const std::vector<BodyKinematics> disc{{"disc", 0.5, 0, 0, false}};
   auto constant = [](auto sample) { return [sample](long) { return sample; }; };
   auto loadsOf = [&](Header h, std::vector<BodyLoads> b, double flow) {
-    return publish<Loads>(p, topics::loads, constant(Loads{h, std::move(b), flow, 0.0}));
+    return publish<Loads>(p, topics::loads, constant(Loads{h, std::move(b), flow, 0.0, 0.0}));
   };
   auto kinematicsOf = [&](Header h, std::vector<BodyKinematics> b) {
-    return publish<Kinematics>(p, topics::kinematics, constant(Kinematics{h, std::move(b)}));
+    return publish<Kinematics>(p, topics::kinematics, constant(Kinematics{h, std::move(b), 0.0}));
   };
   auto commandOf = [&](Command c) { return publish<Command>(p, topics::command, constant(c)); };
   auto reportOf = [&](Header h) {
@@ -106,12 +106,12 @@ Sender senderOf(Participant& p, const std::string& runId, const std::string& kin
   if (kind == "report-foreign-run") return reportOf(foreign);
   if (kind == "report-later-step") return reportOf(future);
   if (kind == "status-failed")
-    return publish<Status>(p, topics::status, constant(Status{Role::Fluid, runId, State::Failed, 0, 0, "injected failure", "", 0.0}));
+    return publish<Status>(p, topics::status, constant(Status{Role::Fluid, runId, State::Failed, 0, 0, "injected failure", "", 0.0, 0.0}));
   if (kind == "loads-awaited")
     return publish<Loads>(p, topics::loads, [runId](long k) {
       auto l = loads();
       l[0].momentPressure = l[1].momentPressure = 3e-3;
-      return Loads{{runId, static_cast<std::uint32_t>(k % 20000), 0}, l, 0.0, 0.0};
+      return Loads{{runId, static_cast<std::uint32_t>(k % 20000), 0}, l, 0.0, 0.0, 0.0};
     });
   throw Error("fsi-test-inject: unknown kind " + kind);
 }
