@@ -4,8 +4,8 @@
 // Frame and parameters as ../sjm27_2d/valve2d.geo (x valve axis, flow +x; hinge axes parallel to
 // z at (x, y) = (0, +-hinge_offset)); defaults and sources: README.md. Tetrahedra from 5 mm
 // upstream of the housing to the sinotubular junction, prisms (extruded layers) in the ducts;
-// with both leaflets at the closed stop the 0.07 mm slot between them is a structured block of
-// tetrahedra with gap_cells cells across.
+// with the leaflets at or near the closed stop the slot between them (0.07 mm when closed) is a
+// structured block of tetrahedra with gap_cells cells across.
 SetFactory("OpenCASCADE");
 DefineConstant[
   angle_left_deg = {24, Name "angle_left_deg"},
@@ -31,8 +31,9 @@ DefineConstant[
   mesh_size_duct = {2.0e-3, Name "mesh_size_duct"},
   mesh_size_leaflet = {0.35e-3, Name "mesh_size_leaflet"},
   mesh_size_edge = {0.18e-3, Name "mesh_size_edge"}, // central edges and rims
-  gap_cells = {2, Name "gap_cells"},                 // cells across the closed slot
-  slot_aspect = {3, Name "slot_aspect"}              // slot block cells: length / width
+  gap_cells = {2, Name "gap_cells"},                 // cells across the slot between the leaflets
+  slot_aspect = {3, Name "slot_aspect"},             // slot block cells: length / width
+  slot_block_width = {0.2e-3, Name "slot_block_width"} // the slot is a block while narrower [m]
 ];
 If (mesh_level != 0 && mesh_level != 1 && mesh_level != 2)
   Error("valve3d.geo: mesh_level = %g; accepted: 0 (coarse), 1 (reference), 2 (fine)", mesh_level);
@@ -127,38 +128,67 @@ If (#fluid[] != 1)
   Abort;
 EndIf
 
-// Both leaflets closed: the slot between the central faces (y in [-g/2, g/2], |z| <= zEnd)
-// becomes a structured block.
-closedBoth = (Fabs(angle_left_deg - angle_closed_deg) < 1e-9 && Fabs(angle_right_deg - angle_closed_deg) < 1e-9);
+// The slot between the central faces: its cross-section is the quadrilateral of their corners
+// (parallel to z, so the slot is that quadrilateral extruded over |z| <= zEnd). While it is
+// narrower than gap_cells edge cells and slot_block_width, and both its openings narrower than
+// 2.5 slot_block_width (the leaflets at or near the closed stop), it is a structured block of tetrahedra with gap_cells cells across and cells slot_aspect
+// times as long along it; while it is only narrower than gap_cells edge cells, the cells on the
+// central faces are (its width) / gap_cells, growing away from them.
 sn = Sin(thc); cs = Cos(thc);
 sc0 = (g / 2 - yh - t / 2 * sn) / cs; sc1 = (g / 2 - yh + t / 2 * sn) / cs;
-xs0 = sc0 * sn - t / 2 * cs; xs1 = sc1 * sn + t / 2 * cs;    // x range of the central faces
-hSlot = slot_aspect * g / gap_cells;
+cx[] = {}; cy[] = {};
+For side In {0 : 1}
+  th = (side == 0 ? angle_left_deg : angle_right_deg) * Pi / 180;
+  sgn = 2 * side - 1;
+  For k In {0 : 1}
+    sk = (k == 0 ? sc0 : sc1); nk = (k == 0 ? -t / 2 : t / 2);
+    cx[2 * side + k] = sk * Sin(th) + nk * Cos(th);
+    cy[2 * side + k] = sgn * (yh + sk * Cos(th) - nk * Sin(th));
+  EndFor
+EndFor
+// Lower bound of the gap: the y distance between the two central faces' corners; the slot's
+// width at its openings: the distances between their upstream and their downstream corners.
+gapNow = (cy[2] < cy[3] ? cy[2] : cy[3]) - (cy[0] > cy[1] ? cy[0] : cy[1]);
+wIn = Sqrt((cx[2] - cx[0])^2 + (cy[2] - cy[0])^2); wOut = Sqrt((cx[3] - cx[1])^2 + (cy[3] - cy[1])^2);
+closedBoth = (Fabs(angle_left_deg - angle_closed_deg) < 1e-9 && Fabs(angle_right_deg - angle_closed_deg) < 1e-9);
+slotBlock = closedBoth || (gapNow < gap_cells * hEdge && gapNow < slot_block_width &&
+                           (wIn > wOut ? wIn : wOut) < 2.5 * slot_block_width);
 zSlot = zEnd;                                      // the block runs between the flat ends
 e = 2e-6;
-If (closedBoth)
-  Box(30) = {xs0, -g / 2, -zSlot, xs1 - xs0, g, 2 * zSlot};
-  parts[] = BooleanFragments { Volume{fluid[0]}; Delete; }{ Volume{30}; Delete; };
+If (slotBlock)
+  // corners: left upstream, left downstream, right downstream, right upstream
+  hSlot = slot_aspect * (wIn + wOut) / 2 / gap_cells;
+  hSlot = hSlot < hEdge ? hSlot : hEdge;
+  q0 = newp;
+  Point(q0) = {cx[0], cy[0], -zSlot}; Point(q0 + 1) = {cx[1], cy[1], -zSlot};
+  Point(q0 + 2) = {cx[3], cy[3], -zSlot}; Point(q0 + 3) = {cx[2], cy[2], -zSlot};
+  l0 = newc;
+  Line(l0) = {q0, q0 + 1}; Line(l0 + 1) = {q0 + 1, q0 + 2}; Line(l0 + 2) = {q0 + 2, q0 + 3}; Line(l0 + 3) = {q0 + 3, q0};
+  ll = newll; Curve Loop(ll) = {l0 : l0 + 3};
+  sq = news; Plane Surface(sq) = {ll};
+  blk[] = Extrude {0, 0, 2 * zSlot} { Surface{sq}; };
+  parts[] = BooleanFragments { Volume{fluid[0]}; Delete; }{ Volume{blk[1]}; Delete; };
   slab = -1; fluid[] = {};
   For k In {0 : #parts[] - 1}
     bb[] = BoundingBox Volume{parts[k]};
-    If (bb[4] - bb[1] < 2 * g)
+    If (bb[4] - bb[1] < R / 2)
       slab = parts[k];
     Else
       fluid[] += parts[k];
     EndIf
   EndFor
   If (slab < 0 || #fluid[] != 1)
-    Error("valve3d.geo: the closed slot could not be made a block (%g pieces)", #parts[]);
+    Error("valve3d.geo: the slot between the leaflets could not be made a block (%g pieces)", #parts[]);
     Abort;
   EndIf
   nGap = gap_cells + 1;
-  nDepth = Ceil((xs1 - xs0) / hSlot) + 1;
+  nDepth = Ceil(t / cs / hSlot) + 1;
   nSpan = Ceil(2 * zSlot / hSlot) + 1;
+  // curves: across the slot (they reach both sides of y = 0), along z, or along a central face
   slabCurves[] = Boundary { Surface{ Boundary { Volume{slab}; } }; };
   For k In {0 : #slabCurves[] - 1}
     cb[] = BoundingBox Curve{Abs(slabCurves[k])};
-    If (cb[4] - cb[1] > g / 2)
+    If (cb[1] < 0 && cb[4] > 0)
       Transfinite Curve{Abs(slabCurves[k])} = nGap;
     ElseIf (cb[5] - cb[2] > zSlot)
       Transfinite Curve{Abs(slabCurves[k])} = nSpan;
@@ -167,14 +197,16 @@ If (closedBoth)
     EndIf
   EndFor
   // the tetrahedra of a transfinite volume follow fixed diagonals: the faces' triangles must
-  // match them (gmsh does not check): the leaflet faces (y = +-g/2) "Right", the others "Left"
+  // match them (gmsh does not check; fsi-mesh finds the faces left unmatched): the leaflet faces
+  // (one side of y = 0) and the downstream opening "Left", the upstream opening and the ends "Right"
+  xMid = (cx[0] + cx[1] + cx[2] + cx[3]) / 4;
   sfs[] = Boundary { Volume{slab}; };
   For k In {0 : #sfs[] - 1}
     fb[] = BoundingBox Surface{Abs(sfs[k])};
-    If (fb[4] - fb[1] < 1e-6)
-      Transfinite Surface{Abs(sfs[k])} Right;
-    Else
+    If (fb[1] > 0 || fb[4] < 0 || (fb[5] - fb[2] > zSlot && fb[0] + fb[3] > 2 * xMid))
       Transfinite Surface{Abs(sfs[k])} Left;
+    Else
+      Transfinite Surface{Abs(sfs[k])} Right;
     EndIf
   EndFor
   Transfinite Volume{slab};
@@ -216,26 +248,11 @@ Field[5].XMin = xin - 1; Field[5].XMax = x1 + hDuct; Field[5].YMin = -1; Field[5
 Field[6] = Box; Field[6].VIn = hDuct; Field[6].VOut = 1e22;
 Field[6].XMin = xstj - hDuct; Field[6].XMax = xout + 1; Field[6].YMin = -1; Field[6].YMax = 1; Field[6].ZMin = -1; Field[6].ZMax = 1;
 fields[] = {2, 4, 5, 6};
-// Leaflets off the closed pair but with their central faces closer than gap_cells edge cells:
-// cells of (gap lower bound) / gap_cells on the central faces (the gap at 24 + 6 deg is 0.17 mm).
-// Lower bound of the gap: the y distance between the two central faces' corners.
-cy[] = {};
-For side In {0 : 1}
-  th = (side == 0 ? angle_left_deg : angle_right_deg) * Pi / 180;
-  sgn = 2 * side - 1;
-  For k In {0 : 1}
-    sk = (k == 0 ? sc0 : sc1); nk = (k == 0 ? -t / 2 : t / 2);
-    cx~{side}~{k} = sk * Sin(th) + nk * Cos(th);
-    cy[2 * side + k] = sgn * (yh + sk * Cos(th) - nk * Sin(th));
-  EndFor
-EndFor
-gapNow = (cy[2] < cy[3] ? cy[2] : cy[3]) - (cy[0] > cy[1] ? cy[0] : cy[1]);
-If (!closedBoth && gapNow < gap_cells * hEdge)
+If (!slotBlock && gapNow < gap_cells * hEdge)
   hGap = gapNow / gap_cells;
-  hGap = hGap > g / gap_cells ? hGap : g / gap_cells;
   central[] = {};
   For side In {0 : 1}
-    cxa = cx~{side}~{0}; cxb = cx~{side}~{1}; cya = cy[2 * side]; cyb = cy[2 * side + 1];
+    cxa = cx[2 * side]; cxb = cx[2 * side + 1]; cya = cy[2 * side]; cyb = cy[2 * side + 1];
     central[] += Surface In BoundingBox{(cxa < cxb ? cxa : cxb) - e, (cya < cyb ? cya : cyb) - e, -zEnd - e,
                                         (cxa > cxb ? cxa : cxb) + e, (cya > cyb ? cya : cyb) + e, zEnd + e};
   EndFor
@@ -267,4 +284,4 @@ Physical Surface("leaflet_left") = {surfL[]};
 Physical Surface("leaflet_right") = {surfR[]};
 Physical Volume("fluid") = {vols[]};
 Printf("valve3d: clearance %g m, angles %g / %g deg, slot block %g, gap %g m, sizes far %g duct %g leaflet %g edge %g m",
-       clearance, angle_left_deg, angle_right_deg, closedBoth, gapNow, hFar, hDuct, hLeaf, hEdge);
+       clearance, angle_left_deg, angle_right_deg, slotBlock, gapNow, hFar, hDuct, hLeaf, hEdge);

@@ -12,6 +12,7 @@
 #include "fluid/fv/GmshReader.hpp"
 #include "fluid/fv/MeshInput.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -62,12 +63,15 @@ void printQuality(const fsi::fluid::fv::MeshInput& input, const std::string& nam
   }
   const fsi::fluid::fv::Mesh mesh = fsi::fluid::fv::buildMesh(input);
   const auto& q = mesh.quality();
+  const auto nonOrth = mesh.cellNonOrthogonality();
+  const auto worst = std::max_element(nonOrth.begin(), nonOrth.end()) - nonOrth.begin();
+  const auto& at = mesh.cellCentres().at(static_cast<std::size_t>(worst));
   std::printf("%s\n  cells %d (tetrahedra %zu, prisms %zu, hexahedra %zu, pyramids %zu), faces %d (boundary %d), "
-              "points %zu\n  non-orthogonality max %.2f deg, mean %.2f deg\n  skewness max %.3f\n"
-              "  cell volume min %.4g m^3, max %.4g m^3, total %.6g m^3\n",
+              "points %zu\n  non-orthogonality max %.2f deg, mean %.2f deg (worst cell at %.6g %.6g %.6g m)\n"
+              "  skewness max %.3f\n  cell volume min %.4g m^3, max %.4g m^3, total %.6g m^3\n",
               name.c_str(), mesh.nCells(), tets, prisms, hexes, pyramids, mesh.nFaces(), mesh.nBoundaryFaces(),
-              mesh.points().size(), q.maxNonOrthogonality, q.meanNonOrthogonality, q.maxSkewness, q.minVolume,
-              q.maxVolume, q.totalVolume);
+              mesh.points().size(), q.maxNonOrthogonality, q.meanNonOrthogonality, at.x(), at.y(), at.z(),
+              q.maxSkewness, q.minVolume, q.maxVolume, q.totalVolume);
 }
 
 } // namespace

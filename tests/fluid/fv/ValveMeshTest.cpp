@@ -213,14 +213,14 @@ TEST(FvValveMesh, TiltingDisc2DAtStopsAndBetween) {
 
 TEST(FvValveMesh, Bileaflet3DAtStopsAndBetween) {
   double closedVolume = 0.0, closedArea = 0.0;
-  for (const double angle : {24.0, 54.0, 84.0}) {
+  for (const double angle : {24.0, 25.5, 54.0, 84.0}) {
     const std::string a = std::to_string(angle);
     double seconds = 0.0;
     const Mesh m = meshCase("sjm27_3d/valve3d.geo", {"mesh_level=0", "angle_left_deg=" + a, "angle_right_deg=" + a},
-                            "sjm27_3d_" + std::to_string(int(angle)), seconds);
+                            "sjm27_3d_" + std::to_string(int(10 * angle)), seconds);
     report(m, "sjm27_3d coarse at " + a + " deg", seconds);
     expectPatches(m, {"inlet", "leaflet_left", "leaflet_right", "outlet", "walls"});
-    EXPECT_GT(m.nCells(), 55000);  // measured 70k (54 deg) to 85844 (24 deg)
+    EXPECT_GT(m.nCells(), 55000);  // measured 70k (54 deg) to 85844 (24 deg); 25.5 deg: 67k
     EXPECT_LT(m.nCells(), 110000);
     EXPECT_GT(m.quality().minVolume, 0.0);
     EXPECT_LT(m.quality().maxNonOrthogonality, 78.0); // measured 71.7 to 75.5 deg
@@ -245,7 +245,16 @@ TEST(FvValveMesh, Bileaflet3DAtStopsAndBetween) {
     } else {
       EXPECT_NEAR(m.quality().totalVolume, closedVolume, 1e-3 * closedVolume);
       EXPECT_NEAR(left, closedArea, 2e-3 * closedArea);
-      EXPECT_GT(nodeDistance(m, "leaflet_left", "leaflet_right"), 0.5e-3);
+      if (angle == 25.5) {
+        // near the closed stop the slot (0.09 mm downstream, 0.14 mm upstream) is still a block
+        // of two cells across
+        const double gap = nodeDistance(m, "leaflet_left", "leaflet_right");
+        EXPECT_GT(gap, kGap);
+        expectResolvedGap(m, "leaflet_left", "leaflet_right", 1.5 * gap, false);
+        expectResolvedGap(m, "leaflet_right", "leaflet_left", 1.5 * gap, false);
+      } else {
+        EXPECT_GT(nodeDistance(m, "leaflet_left", "leaflet_right"), 0.5e-3);
+      }
     }
   }
 }
