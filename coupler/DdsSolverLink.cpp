@@ -3,7 +3,6 @@
 #include "common/Log.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 namespace fsi::coupler {
 
@@ -50,14 +49,17 @@ Deadline DdsSolverLink::deadline(const std::string& who, const Header& h, Clock:
   d.step = stepText(h);
   d.at = sent + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   const bool automatic = watchdog_.timeout <= 0;
-  d.message = [=, this] {
+  d.message = [=, this](double moved) {
     return common::concat(who, " has not answered ", stepText(h), " within ", seconds,
                           " s ([watchdog] timeout",
                           automatic ? common::concat(", automatic: ", watchdog_.factor, " x the longest answer of the "
                                                      "first windows, ", longestAnswer_, " s, at least min_timeout = ",
                                                      watchdog_.minTimeout, " s")
                                     : std::string(),
-                          "): it is alive (its heartbeat arrives) but its solve does not return; the run stops");
+                          "): it is alive (its heartbeat arrives) but its solve does not return",
+                          moved > 0 ? common::concat(" (the deadline moved by ", moved, " s of long operations)")
+                                    : std::string(),
+                          "; the run stops");
   };
   return d;
 }
@@ -69,15 +71,6 @@ void DdsSolverLink::answered(Clock::time_point sent, const Deadline& deadline, d
     longestAnswer_ =
         std::max(longestAnswer_, std::chrono::duration<double>(Clock::now() - sent).count() - inLongOperations);
 }
-
-namespace {
-/// What is wrong with the long-operation total an answer reports ("" when nothing is).
-std::string longOperationProblem(double seconds) {
-  return std::isfinite(seconds) && seconds >= 0.0 && seconds < 1e9
-             ? ""
-             : common::concat("its long-operation time ", seconds, " s is not a finite non-negative number");
-}
-} // namespace
 
 Command DdsSolverLink::command(const Step& step, transport::Role target, Action action) const {
   Command c;
@@ -100,10 +93,7 @@ Deadline DdsSolverLink::fluidDeadline(const Header& h, Clock::time_point sent) c
 Kinematics DdsSolverLink::awaitKinematics(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto k = receive(
       *kinematics_, *monitor_,
-      [&](const Kinematics& x) {
-        const std::string problem = kinematicsProblem(x.bodies, bodies_);
-        return judgeAnswer(x.header, h, problem.empty() ? longOperationProblem(x.longOperationSeconds) : problem);
-      },
+      [&](const Kinematics& x) { return judgeAnswer(x.header, h, kinematicsMessageProblem(x, bodies_)); },
       rejectedKinematics_, d);
   answered(sent, d, k.longOperationSeconds);
   return k;
@@ -111,11 +101,7 @@ Kinematics DdsSolverLink::awaitKinematics(const Header& h, Clock::time_point sen
 
 Loads DdsSolverLink::awaitLoads(const Header& h, Clock::time_point sent, const Deadline& d) {
   auto l = receive(
-      *loads_, *monitor_,
-      [&](const Loads& x) {
-        const std::string problem = loadsMessageProblem(x, bodies_);
-        return judgeAnswer(x.header, h, problem.empty() ? longOperationProblem(x.longOperationSeconds) : problem);
-      },
+      *loads_, *monitor_, [&](const Loads& x) { return judgeAnswer(x.header, h, loadsMessageProblem(x, bodies_)); },
       rejectedLoads_, d);
   answered(sent, d, l.longOperationSeconds);
   return l;

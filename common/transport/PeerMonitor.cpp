@@ -5,7 +5,6 @@
 #include "common/LongOperation.hpp"
 
 #include <algorithm>
-#include <cmath>
 
 #include <cstdlib>
 
@@ -105,10 +104,8 @@ void PeerMonitor::run() {
         foreign_.reject(common::concat("it belongs to another run (\"", s.runId.substr(0, 80), "\")"));
         continue;
       }
-      if (!(std::isfinite(s.activitySeconds) && s.activitySeconds >= 0.0 && std::isfinite(s.activityElapsed) &&
-            s.activityElapsed >= 0.0 && s.activityElapsed <= s.activitySeconds)) {
-        foreign_.reject(common::concat("its long-operation times (", s.activitySeconds, " s, ", s.activityElapsed,
-                                       " s) are not finite, negative or inconsistent"));
+      if (const std::string problem = statusProblem(s); !problem.empty()) {
+        foreign_.reject(problem);
         continue;
       }
       std::lock_guard lock(mutex_);
@@ -181,29 +178,23 @@ PeerMonitor::Activity PeerMonitor::peerActivity(transport::Role peer) const {
 }
 
 void checkDeadline(const Deadline& deadline, const PeerMonitor& monitor) {
-  const auto now = std::chrono::steady_clock::now();
   double moved = 0.0;
   if (deadline.peer) {
     const PeerMonitor::Activity a = monitor.peerActivity(*deadline.peer);
-    FSI_CHECK(a.what.empty() || a.current <= deadline.longOperationLimit, processName(*deadline.peer),
-              " has been ", a.what, " for ", a.current, " s in ", deadline.step,
-              ", longer than [watchdog] long_operation_timeout = ", deadline.longOperationLimit, " s: the run stops");
-    if (now <= deadline.at) return;
-    if (!a.what.empty()) return;
+    if (!a.what.empty()) { // the deadline waits for the operation's end, up to its own limit
+      FSI_CHECK(a.current <= deadline.longOperationLimit, processName(*deadline.peer), " has been ", a.what, " for ",
+                a.current, " s in ", deadline.step, ", longer than [watchdog] long_operation_timeout = ",
+                deadline.longOperationLimit, " s: the run stops");
+      return;
+    }
     // at most a day: a deadline moved further would overflow the clock
     moved = std::clamp(a.seconds - deadline.peerSecondsAtStart, 0.0, 86400.0);
-    if (now <= deadline.at + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(moved)))
-      return;
   }
-  if (now <= deadline.at) return;
-  if (moved <= 0) throw Error(deadline.message());
-  const std::string text = deadline.message();
-  const auto stops = text.rfind("; the run stops");
-  throw Error(stops == std::string::npos
-                  ? common::concat(text, " (the deadline moved by ", moved, " s of long operations)")
-                  : common::concat(text.substr(0, stops), " (the deadline moved by ", moved, " s of long operations)",
-                                   text.substr(stops)));
+  const auto at = deadline.at == std::chrono::steady_clock::time_point::max()
+                      ? deadline.at
+                      : deadline.at + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                          std::chrono::duration<double>(moved));
+  if (std::chrono::steady_clock::now() > at) throw Error(deadline.message(moved));
 }
 
 void PeerMonitor::waitForPeers(State state) const {

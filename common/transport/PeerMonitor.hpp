@@ -97,7 +97,7 @@ private:
 /// began moves the deadline later, and one long operation may last up to `longOperationLimit`.
 struct Deadline {
   std::chrono::steady_clock::time_point at = std::chrono::steady_clock::time_point::max(); ///< none by default
-  std::function<std::string()> message; ///< the error text once `at` has passed
+  std::function<std::string(double moved)> message; ///< the error text once `at`, moved by `moved` s, has passed
   std::optional<transport::Role> peer;  ///< whose long operations do not count (none by default)
   double peerSecondsAtStart = 0.0;      ///< that peer's long-operation total when the wait began [s]
   double longOperationLimit = std::numeric_limits<double>::infinity(); ///< [s], [watchdog] long_operation_timeout

@@ -62,11 +62,30 @@ std::string loadsProblem(const std::vector<BodyLoads>& l, const std::vector<std:
   return "";
 }
 
+std::string longOperationProblem(double seconds) {
+  return finite(seconds) && seconds >= 0.0 && seconds < 1e9
+             ? ""
+             : common::concat("its long-operation time ", seconds, " s is not a finite non-negative number");
+}
+
+std::string kinematicsMessageProblem(const Kinematics& k, const std::vector<std::string>& expected) {
+  if (auto p = kinematicsProblem(k.bodies, expected); !p.empty()) return p;
+  return longOperationProblem(k.longOperationSeconds);
+}
+
 std::string loadsMessageProblem(const Loads& l, const std::vector<std::string>& expected) {
   if (auto p = loadsProblem(l.bodies, expected, false); !p.empty()) return p;
   if (!finite(l.flowRate) || !finite(l.pressureDrop))
     return common::concat("flow rate ", l.flowRate, " or pressure drop ", l.pressureDrop, " is not finite");
-  return "";
+  return longOperationProblem(l.longOperationSeconds);
+}
+
+std::string statusProblem(const Status& s) {
+  if (finite(s.activitySeconds) && s.activitySeconds >= 0.0 && finite(s.activityElapsed) && s.activityElapsed >= 0.0 &&
+      s.activityElapsed <= s.activitySeconds)
+    return "";
+  return common::concat("its long-operation times (", s.activitySeconds, " s, ", s.activityElapsed,
+                        " s) are not finite, negative or inconsistent");
 }
 
 Verdict judgeAnswer(const Header& got, const Header& awaited, const std::string& contentProblem) {

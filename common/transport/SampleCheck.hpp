@@ -37,8 +37,15 @@ std::string bodiesProblem(const std::vector<std::string>& names, const std::vect
 std::string kinematicsProblem(const std::vector<BodyKinematics>& k, const std::vector<std::string>& expected);
 /// Problem with loads: bodies (an empty list is allowed when `allowEmpty`), or a value that is not finite.
 std::string loadsProblem(const std::vector<BodyLoads>& l, const std::vector<std::string>& expected, bool allowEmpty);
-/// Problem with a Loads answer: its bodies' loads, flow rate and pressure drop.
+/// Problem with a solver's total time in long operations: not finite, negative or beyond 1e9 s.
+std::string longOperationProblem(double seconds);
+/// Problem with a Kinematics answer: its bodies' kinematics and its long-operation time.
+std::string kinematicsMessageProblem(const Kinematics& k, const std::vector<std::string>& expected);
+/// Problem with a Loads answer: its bodies' loads, flow rate, pressure drop and long-operation time.
 std::string loadsMessageProblem(const Loads& l, const std::vector<std::string>& expected);
+/// Problem with a heartbeat's long-operation times (not finite, negative, or the current one
+/// longer than the total).
+std::string statusProblem(const Status& s);
 
 /// Verdict on an answer the coupler awaits: another run, a content problem, then any other step
 /// than `awaited` are rejected.

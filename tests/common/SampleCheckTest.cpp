@@ -40,6 +40,27 @@ TEST(SampleCheck, KinematicsAndLoadsContent) {
   EXPECT_NE(loadsMessageProblem(m, bodies).find("flow rate"), std::string::npos);
 }
 
+TEST(SampleCheck, LongOperationTimesMustBeFiniteAndConsistent) {
+  const std::vector<std::string> bodies{"left", "right"};
+  Loads l;
+  l.bodies = loads();
+  EXPECT_EQ(loadsMessageProblem(l, bodies), "");
+  l.longOperationSeconds = -1.0;
+  EXPECT_NE(loadsMessageProblem(l, bodies).find("long-operation time"), std::string::npos);
+  Kinematics k{{}, kinematics(), std::numeric_limits<double>::infinity()};
+  EXPECT_NE(kinematicsMessageProblem(k, bodies).find("long-operation time"), std::string::npos);
+  k.longOperationSeconds = 12.5;
+  EXPECT_EQ(kinematicsMessageProblem(k, bodies), "");
+  Status s;
+  s.activitySeconds = 4.0;
+  s.activityElapsed = 3.0;
+  EXPECT_EQ(statusProblem(s), "");
+  s.activityElapsed = 5.0; // longer than the total
+  EXPECT_NE(statusProblem(s), "");
+  s.activitySeconds = notANumber;
+  EXPECT_NE(statusProblem(s), "");
+}
+
 TEST(SampleCheck, AnswersOfAnotherRunOrStepAreRejected) {
   const Header awaited{"run", 5, 2};
   EXPECT_EQ(judgeAnswer({"run", 5, 2}, awaited, "").kind, Verdict::Kind::Accept);

@@ -9,10 +9,13 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 pass() { checks=$((checks + 1)); echo "ok: $*"; }
 run() { "$FSI_BIN/fsi-run" "$@"; }
 # Every column of two history.csv files but wall_time, bit for bit (the texts of the numbers).
-same_history() { # reference, other, what
-  $PY - "$1" "$2" "$3" <<'PYEOF'
+# With ROWS: the other has ROWS rows, equal to the reference's first ROWS.
+same_history() { # reference, other, what[, rows]
+  $PY - "$1" "$2" "$3" "${4:-}" <<'PYEOF'
 import csv, sys
 a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
+if sys.argv[4]:
+    a = a[:int(sys.argv[4])]
 if len(a) != len(b):
     sys.exit(f"{sys.argv[3]}: {len(b)} rows, the reference has {len(a)}")
 for r, s in zip(a, b):

@@ -25,14 +25,8 @@ deadline=$(grep -o "has not answered window 400 iteration 0 within [0-9.]* s" "$
 $PY -c "import sys; sys.exit(0 if float(sys.argv[1]) < 2.5 else 1)" "$deadline" \
   || fail "automatic deadline $deadline s: the 3 s long operation of window 3 was counted as an answer time"
 [ "$(rows "$out/history.csv")" -eq 400 ] || fail "$(rows "$out/history.csv") windows written before the hang, 400 expected"
-$PY - "$work/ref/history.csv" "$out/history.csv" <<'PYEOF' || fail "the history before the hang differs from the reference run"
-import csv, sys
-a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
-for r, s in zip(a, b):
-    for k in r:
-        if k != "wall_time" and r[k] != s[k]:
-            sys.exit(f"window {r['window']} column {k}: {s[k]} instead of {r[k]}")
-PYEOF
+same_history "$work/ref/history.csv" "$out/history.csv" "before the hang" 400 \
+  || fail "the history before the hang differs from the reference run"
 pass "two 3 s long operations went through a ${deadline} s deadline; the hang in window 400 was caught; 400 windows as the reference"
 
 # A long operation beyond [watchdog] long_operation_timeout stops the run.

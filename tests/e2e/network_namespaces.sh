@@ -57,14 +57,7 @@ CYCLONEDDS_URI="file://$work/c.xml" ip netns exec "$tag-c" "$FSI_BIN/fsi-coupler
 for p in $pc $ps $pf; do wait $p || { tail -n 5 "$out"/*.log; fail "a process failed on the test network"; }; done
 run "$FSI_SOURCE/cases/prescribed_opening" --out "$work/lo" --set time.end=0.005 > "$work/lo.txt" 2>&1 \
   || { cat "$work/lo.txt"; fail "loopback run failed"; }
-$PY - "$work/lo/history.csv" "$out/history.csv" <<'PYEOF' || fail "the three-host run differs from the loopback run"
-import csv, sys
-a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:3])
-assert len(a) == len(b) == 50, (len(a), len(b))
-for r, s in zip(a, b):
-    for k in r:
-        if k != "wall_time" and r[k] != s[k]:
-            sys.exit(f"window {r['window']} {k}: {r[k]} != {s[k]}")
-PYEOF
+[ "$(rows "$work/lo/history.csv")" -eq 50 ] || fail "the loopback run wrote $(rows "$work/lo/history.csv") windows, 50 expected"
+same_history "$work/lo/history.csv" "$out/history.csv" "three hosts" || fail "the three-host run differs from the loopback run"
 pass "three hosts in network namespaces: history equals the loopback run"
 echo "$checks passed, 0 failed"
