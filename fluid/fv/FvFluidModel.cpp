@@ -318,7 +318,8 @@ int runFvStandalone(const common::Config& config, const std::filesystem::path& o
     model->accept(t);
     const auto& rep = fvModel->lastReport();
     if ((i + 1) % 50 == 0 || i + 1 == nSteps || i < 3)
-      common::logInfo("fv: step ", i + 1, "/", nSteps, " t = ", t, " s, Courant ", rep.courant,
+      common::logInfo("fv: step ", i + 1, "/", nSteps, " t = ", t, " s, Courant ", rep.courant, " at (",
+                      rep.courantAt.x(), ", ", rep.courantAt.y(), ", ", rep.courantAt.z(), ")",
                       ", continuity ", rep.continuityError, ", pressure residual ", rep.pressure.finalResidual, " (", rep.pressure.iterations,
                       " iterations), momentum ", rep.momentum.iterations, " iterations");
   }

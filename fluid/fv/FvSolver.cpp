@@ -739,7 +739,11 @@ void FvSolver::endStep(double dt, StepReport& rep) {
   }
   for (int c = 0; c < n; ++c) {
     const double v = m.cellVolumes()[c];
-    rep.courant = std::max(rep.courant, 0.5 * sumAbs[c] * dt / v);
+    const double courant = 0.5 * sumAbs[c] * dt / v;
+    if (courant > rep.courant) {
+      rep.courant = courant;
+      rep.courantAt = m.cellCentres()[c];
+    }
     rep.continuityError = std::max(rep.continuityError, std::abs(divPhi[c]) * dt / v);
   }
   if (!rep.converged)
@@ -748,7 +752,8 @@ void FvSolver::endStep(double dt, StepReport& rep) {
   if (!(s_.u.allFinite() && s_.p.allFinite())) {
     const std::string advice =
         rep.courant > 1.0 || !std::isfinite(rep.courant)
-            ? common::concat("the largest Courant number is ", rep.courant, ": reduce the time step (dt = ", dt, " s)")
+            ? common::concat("the largest Courant number is ", rep.courant, " (cell at ", rep.courantAt.x(), ", ",
+                             rep.courantAt.y(), ", ", rep.courantAt.z(), " m): reduce the time step (dt = ", dt, " s)")
             : common::concat("the Courant number is ", rep.courant, ", so the time step is not the cause: check dt = ",
                              dt, " s, density = ", settings_.density, " kg/m^3, viscosity = ", settings_.viscosity,
                              " Pa s and the boundary values against the flow's scales");

@@ -34,6 +34,7 @@ class MovingWallCondition;
 struct StepReport {
   double time = 0.0;            ///< time at the end of the step [s]
   double courant = 0.0;         ///< largest cell Courant number of the flux relative to the mesh [-]
+  Vec3 courantAt = Vec3::Zero(); ///< centre of the cell with the largest Courant number [m]
   double continuityError = 0.0; ///< largest |div(phi)| dt / V after the correction [-]
   SolveStatus momentum;         ///< worst momentum component solve of the last outer iteration
   SolveStatus pressure;         ///< last pressure solve
