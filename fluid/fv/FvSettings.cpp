@@ -155,6 +155,9 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   s.gradient = c.text("fluid.gradient", "least_squares", {"least_squares", "gauss"}) == "gauss"
                    ? GradientScheme::Gauss
                    : GradientScheme::LeastSquares;
+  s.skewnessGradient = c.text("fluid.skewness_gradient", "cell", {"cell", "corrected_gauss"}) == "corrected_gauss"
+                           ? SkewnessGradient::CorrectedGauss
+                           : SkewnessGradient::Cell;
   s.bdf2 = c.text("fluid.time_scheme", "bdf2", {"bdf2", "euler"}) == "bdf2";
   s.outerCorrectors = static_cast<int>(c.integer("fluid.outer_correctors", 1, Range::closed(1, 100)));
   s.nonOrthCorrectors = static_cast<int>(c.integer("fluid.non_orthogonal_correctors", 1, Range::closed(0, 10)));

@@ -26,6 +26,13 @@ enum class ConvectionScheme {
 /// Cell-gradient reconstruction.
 enum class GradientScheme { LeastSquares, Gauss };
 
+/// Gradient that moves a face velocity from where the line between the cell centres crosses the
+/// face to the face centre (skewness correction of the flux).
+enum class SkewnessGradient {
+  Cell,          ///< the cell gradients of the gradient scheme
+  CorrectedGauss ///< Gauss, its face values corrected once for skewness (Gradient::correctedGauss)
+};
+
 /// A named sampling point.
 struct ProbeSpec {
   std::string name; ///< probe name (column prefix)
@@ -61,6 +68,7 @@ struct FvSettings {
   MotionSpec motion;                       ///< how the mesh follows the bodies
   ConvectionScheme convection = ConvectionScheme::LimitedLinearUpwind; ///< convection scheme
   GradientScheme gradient = GradientScheme::LeastSquares; ///< gradient scheme
+  SkewnessGradient skewnessGradient = SkewnessGradient::Cell; ///< gradient of the flux's skewness correction
   bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)
   int outerCorrectors = 1;                 ///< momentum/pressure outer iterations per step
   int nonOrthCorrectors = 1;               ///< extra pressure solves for the non-orthogonal correction

@@ -585,6 +585,10 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   // crosses the face, not at its centre: on tetrahedra the flux of a smooth field then has an O(1)
   // discrete divergence (R |div| / max|u| 0.56 for the Womersley profile at R/4 to R/12), and the
   // projection turns it into a first-order velocity error that grows as the time step shrinks.
+  // The correction with the least-squares gradients also sees velocities that alternate from cell
+  // to cell; at small steps, when viscosity damps them little per step, the projection can feed
+  // them back (DFG 3D-1Z on 87k tetrahedra diverges at dt = 0.0125 s): skewness_gradient =
+  // "corrected_gauss" uses a gradient blind to them (Gradient::correctedGauss).
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
@@ -597,12 +601,16 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   VectorField uExtrapolated(m.nBoundaryFaces(), 3); // cell value moved along the boundary face
   for (int k = 0; k < 3; ++k) { // one component at a time: one gradient field alive
     const GradField g = (*gradient_)(u.col(k), ub_.col(k), outletVelocity);
+    const GradField gCorrected = settings_.skewnessGradient == SkewnessGradient::CorrectedGauss
+                                     ? gradient_->correctedGauss(u.col(k), ub_.col(k))
+                                     : GradField();
+    const GradField& gs = gCorrected.rows() > 0 ? gCorrected : g;
 #pragma omp parallel for schedule(static)
     for (int f = 0; f < nif; ++f) {
       const int a = own[f], b = nei[f];
       const Vec3 skew = xf[f] - (w[f] * xc[a] + (1.0 - w[f]) * xc[b]);
-      const double uf = w[f] * (u(a, k) + g.row(a).dot(skew.transpose())) +
-                        (1.0 - w[f]) * (u(b, k) + g.row(b).dot(skew.transpose()));
+      const double uf = w[f] * (u(a, k) + gs.row(a).dot(skew.transpose())) +
+                        (1.0 - w[f]) * (u(b, k) + gs.row(b).dot(skew.transpose()));
       phi[f] += uf * S[f][k];
     }
     for (int f = nif; f < m.nFaces(); ++f) {

@@ -231,16 +231,36 @@ GradField Gradient::operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, co
     }
     return g;
   }
+  return gauss(cell, boundary, nullptr);
+}
+
+GradField Gradient::correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell,
+                                   const Eigen::Ref<const Eigen::VectorXd>& boundary) const {
+  const GradField plain = gauss(cell, boundary, nullptr);
+  return gauss(cell, boundary, &plain);
+}
+
+GradField Gradient::gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,
+                          const GradField* correction) const {
+  const Mesh& m = *mesh_;
+  const int n = m.nCells();
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
   GradField g = GradField::Zero(n, 3);
   const auto& S = m.faceAreas();
   const auto& w = m.weights();
+  const auto& xf = m.faceCentres();
+  const auto& xc = m.cellCentres();
   for (int f = 0; f < nif; ++f) {
-    const double pf = w[f] * cell[own[f]] + (1.0 - w[f]) * cell[nei[f]];
-    g.row(own[f]) += pf * S[f].transpose();
-    g.row(nei[f]) -= pf * S[f].transpose();
+    const int a = own[f], b = nei[f];
+    double pf = w[f] * cell[a] + (1.0 - w[f]) * cell[b];
+    if (correction) {
+      const Vec3 skew = xf[f] - (w[f] * xc[a] + (1.0 - w[f]) * xc[b]);
+      pf += (w[f] * correction->row(a) + (1.0 - w[f]) * correction->row(b)).dot(skew.transpose());
+    }
+    g.row(a) += pf * S[f].transpose();
+    g.row(b) -= pf * S[f].transpose();
   }
   for (int f = nif; f < m.nFaces(); ++f) g.row(own[f]) += boundary[f - nif] * S[f].transpose();
   for (int c = 0; c < n; ++c) g.row(c) /= m.cellVolumes()[c];

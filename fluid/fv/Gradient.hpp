@@ -36,6 +36,13 @@ public:
   /// (indexed face - nInternalFaces; empty faces must carry the owner value), with `variant`.
   GradField operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,
                        int variant = 0) const;
+  /// Gauss gradient whose face values are the linear interpolations moved to the face centres
+  /// with the plain Gauss gradient (one skewness correction), whatever the scheme. A cell's value
+  /// enters only through face averages, as in the plain Gauss gradient, so a field that alternates
+  /// from cell to cell adds little; for a linear field on tetrahedra its error is about a third of
+  /// the plain Gauss gradient's (neither is exact). Arguments as for operator().
+  GradField correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell,
+                           const Eigen::Ref<const Eigen::VectorXd>& boundary) const;
   /// Gradients of the three components of a vector field (one pass over the mesh), with `variant`.
   std::array<GradField, 3> vector(const VectorField& cell, const VectorField& boundary, int variant = 0) const;
   /// The scheme in use.
@@ -46,6 +53,10 @@ public:
   std::size_t memoryBytes() const;
 
 private:
+  /// Gauss gradient with linear face values, moved along each face's skewness vector with
+  /// `correction` when it is given.
+  GradField gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,
+                  const GradField* correction) const;
   /// Inverse normal matrix of cell c's fit and the mask of its faces left out (bit k: face k of
   /// the cell) for the treatment `kind`; false if the fit is singular.
   template <class Kind> bool cellFit(int c, const Kind& kind, Eigen::Matrix3d& inverse, unsigned& mask) const;

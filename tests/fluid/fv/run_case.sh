@@ -6,14 +6,19 @@
 #   FILE|EXPR|EXPECTED|TOLERANCE        EXPR evaluated on the last row of FILE, or
 #   FILE|max(COLUMN)@T|EXPECTED|TOLERANCE the maximum of COLUMN over the rows with time >= T,
 # where EXPR is an awk arithmetic expression of the CSV column names; |value - EXPECTED| <= TOLERANCE passes.
+# A CHECK of the form set:KEY=VALUE is not a check: it is passed on as `--set KEY=VALUE`.
 set -euo pipefail
 [ $# -ge 4 ] || { echo "usage: $0 FSI_FLUID CASE_TOML OUT_DIR END [CHECK...]" >&2; exit 2; }
 fluid=$1 case=$2 out=$3 end=$4
 shift 4
+sets=() checks=()
+for a in "$@"; do
+  if [[ $a == set:* ]]; then sets+=(--set "${a#set:}"); else checks+=("$a"); fi
+done
 rm -rf "$out"
 mkdir -p "$out"
 rc=0
-"$fluid" --case "$case" --standalone --out "$out" --set "time.end=$end" > "$out/run.log" 2>&1 || rc=$?
+"$fluid" --case "$case" --standalone --out "$out" --set "time.end=$end" "${sets[@]}" > "$out/run.log" 2>&1 || rc=$?
 if [ "$rc" -ne 0 ]; then
   echo "FAIL: fsi-fluid exited with status $rc on $case; log:" >&2
   tail -20 "$out/run.log" >&2
@@ -26,7 +31,7 @@ for f in forces.csv probes.csv; do
   echo "$f: $rows rows"
 done
 status=0
-for check in "$@"; do
+for check in "${checks[@]}"; do
   IFS='|' read -r file expr expected tol <<< "$check"
   mode=last after=0
   if [[ $expr =~ ^max\((.*)\)@(.*)$ ]]; then mode=max expr=${BASH_REMATCH[1]} after=${BASH_REMATCH[2]}; fi

@@ -1,0 +1,57 @@
+// Cell gradients on tetrahedra: the skewness-corrected Gauss gradient against the plain one.
+#include "FvTestMeshes.hpp"
+
+#include "fluid/fv/Gradient.hpp"
+#include "fluid/fv/GmshReader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <utility>
+
+using namespace fsi::fluid::fv;
+
+namespace {
+
+/// Root-mean-square and largest |grad - exact| / |exact| over the cells with no boundary face.
+std::pair<double, double> interiorError(const Mesh& m, const GradField& g, const Vec3& exact) {
+  std::vector<char> boundary(m.nCells(), 0);
+  for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) boundary[m.owner()[f]] = 1;
+  double worst = 0.0, sum = 0.0;
+  int n = 0;
+  for (int c = 0; c < m.nCells(); ++c) {
+    if (boundary[c]) continue;
+    const double e = (g.row(c).transpose() - exact).norm() / exact.norm();
+    worst = std::max(worst, e);
+    sum += e * e;
+    ++n;
+  }
+  return {std::sqrt(sum / n), worst};
+}
+
+} // namespace
+
+TEST(FvGradient, CorrectedGaussCutsTheGaussErrorForALinearFieldOnTetrahedra) {
+  const auto dir = test::scratchDir("gradient");
+  const Mesh m = readGmshMesh(test::makeBoxMesh(dir / "box.msh", test::BoxCells::Tetrahedra, 6, 6, 6, 1.0, 1.0, 1.0));
+  const Vec3 slope(1.0, -2.0, 0.5);
+  Eigen::VectorXd cell(m.nCells()), boundary(m.nBoundaryFaces());
+  for (int c = 0; c < m.nCells(); ++c) cell[c] = 3.0 + slope.dot(m.cellCentres()[c]);
+  for (int f = m.nInternalFaces(); f < m.nFaces(); ++f) boundary[f - m.nInternalFaces()] = 3.0 + slope.dot(m.faceCentres()[f]);
+  const Gradient gauss(m, GradientScheme::Gauss);
+  const Gradient leastSquares(m, GradientScheme::LeastSquares);
+  const auto [plain, plainWorst] = interiorError(m, gauss(cell, boundary), slope);
+  const auto [corrected, correctedWorst] = interiorError(m, gauss.correctedGauss(cell, boundary), slope);
+  const auto [fit, fitWorst] = interiorError(m, leastSquares(cell, boundary), slope);
+  std::printf("linear field on %d tetrahedra, interior gradient error rms / largest: Gauss %.3e / %.3e, corrected "
+              "Gauss %.3e / %.3e, least squares %.3e / %.3e\n", m.nCells(), plain, plainWorst, corrected,
+              correctedWorst, fit, fitWorst);
+  EXPECT_LT(fitWorst, 1e-12);
+  EXPECT_GT(plain, 0.2); // the plain Gauss gradient is inconsistent on skewed cells
+  EXPECT_LT(corrected, 0.4 * plain);
+  EXPECT_LT(correctedWorst, 0.5 * plainWorst);
+  // the same from a least-squares Gradient object: correctedGauss does not depend on the scheme
+  const GradField other = leastSquares.correctedGauss(cell, boundary);
+  EXPECT_LT((other - gauss.correctedGauss(cell, boundary)).cwiseAbs().maxCoeff(), 1e-14);
+}
