@@ -585,10 +585,10 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   // crosses the face, not at its centre: on tetrahedra the flux of a smooth field then has an O(1)
   // discrete divergence (R |div| / max|u| 0.56 for the Womersley profile at R/4 to R/12), and the
   // projection turns it into a first-order velocity error that grows as the time step shrinks.
-  // The correction with the least-squares gradients also sees velocities that alternate from cell
-  // to cell; at small steps, when viscosity damps them little per step, the projection can feed
-  // them back (DFG 3D-1Z on 87k tetrahedra diverges at dt = 0.0125 s): skewness_gradient =
-  // "corrected_gauss" uses a gradient blind to them (Gradient::correctedGauss).
+  // With the least-squares gradients this correction lets a cell-to-cell velocity mode grow at
+  // small steps, where viscosity damps little per step (DFG 3D-1Z on 87k tetrahedra diverges at
+  // dt = 0.0125 s); skewness_gradient = "corrected_gauss" (Gradient::correctedGauss) keeps those
+  // runs steady. Boundary faces extrapolate with the cell gradients either way.
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
@@ -599,7 +599,7 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   const auto& xc = m.cellCentres();
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(m.nFaces());
   VectorField uExtrapolated(m.nBoundaryFaces(), 3); // cell value moved along the boundary face
-  for (int k = 0; k < 3; ++k) { // one component at a time: one gradient field alive
+  for (int k = 0; k < 3; ++k) { // one component at a time: its gradient fields only
     const GradField g = (*gradient_)(u.col(k), ub_.col(k), outletVelocity);
     const GradField gCorrected = settings_.skewnessGradient == SkewnessGradient::CorrectedGauss
                                      ? gradient_->correctedGauss(u.col(k), ub_.col(k))
@@ -748,7 +748,7 @@ void FvSolver::endStep(double dt, StepReport& rep) {
   for (int c = 0; c < n; ++c) {
     const double v = m.cellVolumes()[c];
     const double courant = 0.5 * sumAbs[c] * dt / v;
-    if (courant > rep.courant) {
+    if (std::isnan(courant) ? !std::isnan(rep.courant) : courant > rep.courant) { // the first NaN cell wins
       rep.courant = courant;
       rep.courantAt = m.cellCentres()[c];
     }

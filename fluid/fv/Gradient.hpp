@@ -37,10 +37,9 @@ public:
   GradField operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,
                        int variant = 0) const;
   /// Gauss gradient whose face values are the linear interpolations moved to the face centres
-  /// with the plain Gauss gradient (one skewness correction), whatever the scheme. A cell's value
-  /// enters only through face averages, as in the plain Gauss gradient, so a field that alternates
-  /// from cell to cell adds little; for a linear field on tetrahedra its error is about a third of
-  /// the plain Gauss gradient's (neither is exact). Arguments as for operator().
+  /// with the plain Gauss gradient (one skewness correction), whatever the scheme. For a linear
+  /// field on tetrahedra its error is about a third of the plain Gauss gradient's; neither is
+  /// exact. Arguments as for operator().
   GradField correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell,
                            const Eigen::Ref<const Eigen::VectorXd>& boundary) const;
   /// Gradients of the three components of a vector field (one pass over the mesh), with `variant`.

@@ -15,6 +15,7 @@ add_executable(test_fluid_fv
   CavityTest.cpp
   PoiseuilleTest.cpp
   RemeshTest.cpp
+  StepReportTest.cpp
   CylinderTest.cpp
   LoadsTest.cpp
   PressureDifferencesTest.cpp
@@ -56,12 +57,13 @@ fv_case_test(Poiseuille fv_poiseuille 12.0 "probes.csv|axis_ux|1.008|0.005" "flo
 # at R/2 0.1007 m/s (exact amplitudes 0.1305 and 0.1021 m/s)
 fv_case_test(Womersley fv_womersley 34.906585039886591 "probes.csv|max(axis_ux)@17.4532925|0.1291|0.002"
              "probes.csv|max(half_radius_ux)@17.4532925|0.1007|0.002")
-# DFG 3D-1Z on 6.9k tetrahedra at dt = 0.005 s (400 steps) with skewness_gradient = "corrected_gauss":
-# the largest Courant number settles at 0.60 (with the cell gradients it reaches 177 by t = 2 s, the
-# run diverging), c_D within 10 % of the benchmark's 6.18533 on this coarse mesh
-fv_case_test(Dfg3D1zSmallSteps fv_dfg3d1z 2.0 "set:time.dt=0.005" "set:fluid.mesh_parameters.hmin=0.04"
+# DFG 3D-1Z on 6.9k tetrahedra at dt = 0.005 s (800 steps) with skewness_gradient = "corrected_gauss":
+# the largest Courant number of the output rows from t = 2 s stays at 0.61 (with the cell gradients
+# it reaches 177 by t = 2 s, the run diverging); c_D 5.74 at t = 4 s, within 10 % of the
+# benchmark's 6.18533 on this coarse mesh
+fv_case_test(Dfg3D1zSmallSteps fv_dfg3d1z 4.0 "set:time.dt=0.005" "set:fluid.mesh_parameters.hmin=0.04"
              "set:fluid.mesh_parameters.hmax=0.08" "set:fluid.skewness_gradient=\"corrected_gauss\""
-             "flow.csv|max(courant)@0|0.6|0.1" "forces.csv|2*(cylinder_Fpx+cylinder_Fvx)/(0.04*0.1*0.41)|6.18533|0.62")
+             "flow.csv|max(courant)@2|0.6|0.05" "forces.csv|2*(cylinder_Fpx+cylinder_Fvx)/(0.04*0.1*0.41)|6.18533|0.62")
 
 # Leaflet inertia of the sjm27 geometry parameters against the study's 9.51e-9 kg m^2 (10 %)
 add_test(NAME ValveLeafletInertia COMMAND python3 ${PROJECT_SOURCE_DIR}/cases/sjm27_2d/leaflet_inertia.py)

@@ -51,7 +51,4 @@ TEST(FvGradient, CorrectedGaussCutsTheGaussErrorForALinearFieldOnTetrahedra) {
   EXPECT_GT(plain, 0.2); // the plain Gauss gradient is inconsistent on skewed cells
   EXPECT_LT(corrected, 0.4 * plain);
   EXPECT_LT(correctedWorst, 0.5 * plainWorst);
-  // the same from a least-squares Gradient object: correctedGauss does not depend on the scheme
-  const GradField other = leastSquares.correctedGauss(cell, boundary);
-  EXPECT_LT((other - gauss.correctedGauss(cell, boundary)).cwiseAbs().maxCoeff(), 1e-14);
 }

@@ -44,6 +44,7 @@ if __name__ == "__main__":
         r = rows()
         if len(r) > 100 and steady(r[-101:], mode):
             s = open("system/controlDict").read().replace("stopAt endTime;", "stopAt writeNow;")
-            open("system/controlDict", "w").write(s)
+            open("system/controlDict.new", "w").write(s)
+            os.replace("system/controlDict.new", "system/controlDict")  # never half-written when read
             print("criterion met at iteration", int(r[-1][0]))
             break
