@@ -1,5 +1,6 @@
 // Lid-driven cavity against Ghia, Ghia & Shin (1982), J. Comput. Phys. 48, 387-411, Tables I and II.
 #include "FvTestMeshes.hpp"
+#include "FvTestSettings.hpp"
 
 #include "fluid/fv/FvSolver.hpp"
 #include "fluid/fv/GmshReader.hpp"
@@ -42,15 +43,7 @@ CavityError runCavity(double re, int n, double endTime, const std::vector<double
   const auto dir = test::scratchDir("cavity" + std::to_string(static_cast<int>(re)));
   auto mesh = std::make_unique<Mesh>(
       readGmshMesh(test::makeBoxMesh(dir / "cavity.msh", test::BoxCells::Hexahedra, n, n, 1, 1.0, 1.0, 0.1)));
-  FvSettings s;
-  s.density = 1.0;
-  s.viscosity = 1.0 / re; // lid speed 1, side 1
-  PatchSpec wall;
-  PatchSpec lid;
-  lid.wallVelocity = Vec3(1, 0, 0);
-  PatchSpec empty;
-  empty.type = PatchType::Empty;
-  s.patches = {{"left", wall}, {"right", wall}, {"bottom", wall}, {"top", lid}, {"back", empty}, {"front", empty}};
+  const FvSettings s = test::cavitySettings(1.0 / re); // lid speed 1, side 1
   FvSolver solver(std::move(mesh), s);
   const double dt = 0.5 / n;
   VectorField prev = solver.velocity();

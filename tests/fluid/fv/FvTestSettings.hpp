@@ -29,6 +29,21 @@ inline FvSettings channelSettings(double h, double mu, double umax) {
   return s;
 }
 
+/// Lid-driven cavity on a box mesh (one cell deep, "back"/"front" empty): walls "left", "right",
+/// "bottom", the lid "top" moving at 1 m/s along x; density 1, viscosity `mu`.
+inline FvSettings cavitySettings(double mu) {
+  FvSettings s;
+  s.density = 1.0;
+  s.viscosity = mu;
+  PatchSpec wall;
+  PatchSpec lid;
+  lid.wallVelocity = Vec3(1, 0, 0);
+  PatchSpec empty;
+  empty.type = PatchType::Empty;
+  s.patches = {{"left", wall}, {"right", wall}, {"bottom", wall}, {"top", lid}, {"back", empty}, {"front", empty}};
+  return s;
+}
+
 /// A box mesh whose sides are all symmetry planes (slip walls), `left` and `right` its ends, in a
 /// fluid of `density` [kg/m^3] and dynamic `viscosity` [Pa s].
 inline FvSettings slipChannelSettings(const PatchSpec& left, const PatchSpec& right, double density, double viscosity) {

@@ -1,5 +1,6 @@
 // The figures of a time step's report against the fields the step left.
 #include "FvTestMeshes.hpp"
+#include "FvTestSettings.hpp"
 
 #include "fluid/fv/FvSolver.hpp"
 #include "fluid/fv/GmshReader.hpp"
@@ -16,15 +17,7 @@ TEST(FvStepReport, NamesTheCellOfTheLargestCourantNumber) {
   const auto dir = test::scratchDir("stepReport");
   auto mesh = std::make_unique<Mesh>(
       readGmshMesh(test::makeBoxMesh(dir / "cavity.msh", test::BoxCells::Hexahedra, 8, 8, 1, 1.0, 1.0, 0.1)));
-  FvSettings s;
-  s.density = 1.0;
-  s.viscosity = 0.01;
-  PatchSpec wall;
-  PatchSpec lid;
-  lid.wallVelocity = Vec3(1, 0, 0);
-  PatchSpec empty;
-  empty.type = PatchType::Empty;
-  s.patches = {{"left", wall}, {"right", wall}, {"bottom", wall}, {"top", lid}, {"back", empty}, {"front", empty}};
+  const FvSettings s = test::cavitySettings(0.01);
   FvSolver solver(std::move(mesh), s);
   const double dt = 0.05;
   solver.step(dt);
