@@ -602,7 +602,8 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   for (int k = 0; k < 3; ++k) { // one component at a time: its gradient fields only
     const GradField g = (*gradient_)(u.col(k), ub_.col(k), outletVelocity);
     const GradField gCorrected = settings_.skewnessGradient == SkewnessGradient::CorrectedGauss
-                                     ? gradient_->correctedGauss(u.col(k), ub_.col(k))
+                                     ? gradient_->correctedGauss(u.col(k), ub_.col(k),
+                                                                 gradient_->scheme() == GradientScheme::Gauss ? &g : nullptr)
                                      : GradField();
     const GradField& gs = gCorrected.rows() > 0 ? gCorrected : g;
 #pragma omp parallel for schedule(static)

@@ -235,9 +235,10 @@ GradField Gradient::operator()(const Eigen::Ref<const Eigen::VectorXd>& cell, co
 }
 
 GradField Gradient::correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell,
-                                   const Eigen::Ref<const Eigen::VectorXd>& boundary) const {
-  const GradField plain = gauss(cell, boundary, nullptr);
-  return gauss(cell, boundary, &plain);
+                                   const Eigen::Ref<const Eigen::VectorXd>& boundary, const GradField* plain) const {
+  if (plain) return gauss(cell, boundary, plain);
+  const GradField own = gauss(cell, boundary, nullptr);
+  return gauss(cell, boundary, &own);
 }
 
 GradField Gradient::gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,

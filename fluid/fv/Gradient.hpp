@@ -39,9 +39,10 @@ public:
   /// Gauss gradient whose face values are the linear interpolations moved to the face centres
   /// with the plain Gauss gradient (one skewness correction), whatever the scheme. For a linear
   /// field on tetrahedra its error is about a third of the plain Gauss gradient's; neither is
-  /// exact. Arguments as for operator().
-  GradField correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell,
-                           const Eigen::Ref<const Eigen::VectorXd>& boundary) const;
+  /// exact. Arguments as for operator(); `plain`, when given, is the plain Gauss gradient of the
+  /// same values, which then is not computed again.
+  GradField correctedGauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const Eigen::Ref<const Eigen::VectorXd>& boundary,
+                           const GradField* plain = nullptr) const;
   /// Gradients of the three components of a vector field (one pass over the mesh), with `variant`.
   std::array<GradField, 3> vector(const VectorField& cell, const VectorField& boundary, int variant = 0) const;
   /// The scheme in use.

@@ -51,4 +51,7 @@ TEST(FvGradient, CorrectedGaussCutsTheGaussErrorForALinearFieldOnTetrahedra) {
   EXPECT_GT(plain, 0.2); // the plain Gauss gradient is inconsistent on skewed cells
   EXPECT_LT(corrected, 0.4 * plain);
   EXPECT_LT(correctedWorst, 0.5 * plainWorst);
+  // given the plain Gauss gradient, the same result
+  const GradField given = gauss(cell, boundary);
+  EXPECT_EQ(gauss.correctedGauss(cell, boundary, &given), gauss.correctedGauss(cell, boundary));
 }
