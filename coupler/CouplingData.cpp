@@ -62,4 +62,9 @@ void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alp
   }
 }
 
+void checkTaken(const transport::Loads& loads, std::uint32_t window, double t) {
+  FSI_CHECK(loads.rejected.empty(), "coupling: the fluid could not take the kinematics of window ", window, " (t = ", t,
+            " s): ", loads.rejected);
+}
+
 } // namespace fsi::coupler

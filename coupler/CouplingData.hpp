@@ -25,5 +25,7 @@ std::vector<transport::BodyLoads> blend(const std::vector<transport::BodyLoads>&
                                         const std::vector<transport::BodyLoads>& b, double s);
 /// Throws fsi::Error when a value is not finite or |α| exceeds `alphaLimit` [rad/s^2].
 void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alphaLimit, std::uint32_t window, double t);
+/// Throws fsi::Error with the fluid's reason when it could not take the kinematics of the window.
+void checkTaken(const transport::Loads& loads, std::uint32_t window, double t);
 
 } // namespace fsi::coupler

@@ -43,6 +43,10 @@ public:
 void writeLoads(common::ByteWriter& out, const std::vector<transport::BodyLoads>& loads);
 /// Reads loads written by writeLoads().
 std::vector<transport::BodyLoads> readLoads(common::ByteReader& in);
+/// Writes body kinematics (for a scheme's checkpoint).
+void writeKinematics(common::ByteWriter& out, const std::vector<transport::BodyKinematics>& kinematics);
+/// Reads kinematics written by writeKinematics().
+std::vector<transport::BodyKinematics> readKinematics(common::ByteReader& in);
 
 /// Settings of `[coupling]`.
 struct CouplingSettings;

@@ -29,6 +29,29 @@ std::vector<transport::BodyLoads> readLoads(common::ByteReader& in) {
   return loads;
 }
 
+void writeKinematics(common::ByteWriter& out, const std::vector<transport::BodyKinematics>& kinematics) {
+  out.u64(kinematics.size());
+  for (const auto& k : kinematics) {
+    out.text(k.body);
+    out.f64(k.theta);
+    out.f64(k.omega);
+    out.f64(k.alpha);
+    out.boolean(k.atStop);
+  }
+}
+
+std::vector<transport::BodyKinematics> readKinematics(common::ByteReader& in) {
+  std::vector<transport::BodyKinematics> kinematics(in.count(in.left() / 33, "number of kinematics"));
+  for (auto& k : kinematics) {
+    k.body = in.text(256);
+    k.theta = in.f64();
+    k.omega = in.f64();
+    k.alpha = in.f64();
+    k.atStop = in.boolean();
+  }
+  return kinematics;
+}
+
 std::unique_ptr<CouplingScheme> makeCouplingScheme(const common::Config& config, SolverLink& link) {
   const CouplingSettings settings = readCouplingSettings(config);
   if (settings.scheme == "weak") return std::make_unique<WeakCouplingScheme>(link, settings);

@@ -2,6 +2,8 @@
 
 #include "coupler/CouplingData.hpp"
 #include "coupler/SolverLink.hpp"
+#include "common/Error.hpp"
+#include "common/Log.hpp"
 #include "common/checkpoint/ByteReader.hpp"
 #include "common/checkpoint/ByteWriter.hpp"
 
@@ -38,7 +40,33 @@ bool stopsChanged(const std::vector<transport::BodyKinematics>& a, const std::ve
     if (a[i].atStop != b[i].atStop) return true;
   return false;
 }
+/// The kinematics a + s (b − a) (θ, ω, α; names and stop flags of b).
+std::vector<transport::BodyKinematics> between(const std::vector<transport::BodyKinematics>& a,
+                                               const std::vector<transport::BodyKinematics>& b, double s) {
+  return unstack(stack(a) + s * (stack(b) - stack(a)), b);
+}
 } // namespace
+
+transport::Loads StrongCouplingScheme::retreat(Step& step, std::vector<transport::BodyKinematics>& x,
+                                               const std::vector<transport::BodyKinematics>& anchor,
+                                               const std::vector<transport::BodyKinematics>& target,
+                                               transport::Loads loads, int& retreats) {
+  // the rejected iterate's secants described it poorly: start the quasi-Newton model afresh
+  acceleration_->forget();
+  double fraction = std::min(settings_.acceleration.relaxation, 0.5);
+  for (int tries = 1; !loads.rejected.empty(); ++tries, fraction *= 0.5) {
+    FSI_CHECK(tries <= maxRetreats, "coupling: the fluid could not take the kinematics of window ", step.window,
+              " (t = ", step.t, " s), not even ", fraction * 2.0, " of the way from the last it took: ", loads.rejected);
+    common::logWarning("window ", step.window, " (t = ", step.t, " s): the fluid could not take iterate ",
+                       step.iteration, " (", loads.rejected, "); trying ", fraction, " of the way from the last it took");
+    x = between(anchor, target, fraction);
+    step.iteration += 1;
+    step.action = transport::Action::Repeat;
+    loads = link_.solveFluid(step, x);
+    ++retreats;
+  }
+  return loads;
+}
 
 WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, double dt) {
   acceleration_->newWindow();
@@ -50,12 +78,19 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
   if (stopsChanged(structure.bodies, lastKinematics_)) acceleration_->forget();
   const Eigen::VectorXd scale = scalesOf(structure.bodies);
   auto x = structure.bodies;
+  int retreats = 0; // fluid solves of kinematics pulled back after a rejection
+  if (!loads.rejected.empty()) {
+    // the predicted motion is more than the mesh can take: pull it back toward no motion at all
+    FSI_CHECK(!lastKinematics_.empty(), "coupling: the fluid could not take the kinematics of window ", window,
+              " (t = ", t, " s): ", loads.rejected);
+    loads = retreat(step, x, lastKinematics_, std::vector<transport::BodyKinematics>(x), loads, retreats);
+  }
   Eigen::VectorXd previousMoments = momentsOf(blend(predicted, loads.bodies, 0.0));
 
   WindowResult result;
   step.action = transport::Action::Repeat;
   for (int k = 1;; ++k) {
-    step.iteration = static_cast<std::uint32_t>(k);
+    step.iteration += 1;
     structure = link_.solveStructure(step, loads.bodies);
     checkDivergence(structure.bodies, settings_.alphaLimit, window, t);
     const auto& xt = structure.bodies;
@@ -64,7 +99,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     const bool cMoment = moment_.measure(previousMoments, momentsOf(loads.bodies));
     result.residual =
         std::max({theta_.relativeResidual(), omega_.relativeResidual(), moment_.relativeResidual()});
-    result.iterations = k;
+    result.iterations = k + retreats;
     if (cTheta && cOmega && cMoment) break;
     if (k >= settings_.maxIterations) {
       result.converged = false; // reported in history.csv; the run loop stops or warns
@@ -72,9 +107,12 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     }
     const Eigen::VectorXd next =
         acceleration_->next(stack(x).cwiseQuotient(scale), stack(xt).cwiseQuotient(scale)).cwiseProduct(scale);
+    const auto taken = x;
     x = unstack(next, xt);
     previousMoments = momentsOf(loads.bodies);
     loads = link_.solveFluid(step, x);
+    // in place of the rejected proposal, a relaxed fixed-point step toward the structure's answer
+    if (!loads.rejected.empty()) loads = retreat(step, x, taken, xt, loads, retreats);
   }
   acceleration_->windowConverged();
   lastKinematics_ = structure.bodies;
@@ -89,6 +127,7 @@ void StrongCouplingScheme::writeCheckpoint(common::ByteWriter& out) const {
   out.section("strong");
   writeLoads(out, accepted_);
   writeLoads(out, acceptedBefore_);
+  writeKinematics(out, lastKinematics_);
   acceleration_->writeCheckpoint(out);
 }
 
@@ -96,6 +135,7 @@ void StrongCouplingScheme::readCheckpoint(common::ByteReader& in) {
   in.section("strong");
   accepted_ = readLoads(in);
   acceptedBefore_ = readLoads(in);
+  lastKinematics_ = readKinematics(in);
   acceleration_->readCheckpoint(in);
 }
 

@@ -11,6 +11,7 @@ WindowResult WeakCouplingScheme::runWindow(std::uint32_t window, double t, doubl
   const Step step{window, 0, t, dt, transport::Action::Advance};
   const auto [kinematics, loads] = link_.solveStructureThenFluid(step, relaxed_);
   checkDivergence(kinematics.bodies, settings_.alphaLimit, window, t);
+  checkTaken(loads, window, t);
 
   WindowResult result;
   result.kinematics = kinematics.bodies;

@@ -26,6 +26,9 @@ struct FluidResult {
   std::vector<transport::BodyLoads> loads; ///< one entry per body, in the order of the kinematics given
   double flowRate = 0.0;                   ///< volume flow rate through the valve [m^3/s]
   double pressureDrop = 0.0;               ///< transvalvular pressure difference [Pa]
+  /// Why the model could not take the kinematics ("" when it solved the window); the loads of
+  /// a rejected window are zero, and the model's state is the saved one's after a restore.
+  std::string rejected;
 };
 
 /// The coupling message carrying `result`.
@@ -34,6 +37,7 @@ inline transport::Loads loadsMessage(const FluidResult& result) {
   l.bodies = result.loads;
   l.flowRate = result.flowRate;
   l.pressureDrop = result.pressureDrop;
+  l.rejected = result.rejected;
   return l;
 }
 

@@ -49,8 +49,9 @@ transport::Verdict CommandCheck::judge(const transport::Command& c) const {
     expected = concat("advance of window ", next, " iteration 0");
     break;
   case Action::Repeat:
-    inOrder = last_ && w == last_->window && i == last_->iteration + 1;
-    expected = last_ ? concat("repeat of window ", last_->window, " iteration ", last_->iteration + 1)
+    // later iterations may skip numbers: a retried fluid solve takes one the structure never sees
+    inOrder = last_ && w == last_->window && i > last_->iteration;
+    expected = last_ ? concat("repeat of window ", last_->window, " after iteration ", last_->iteration)
                      : std::string("an advance first");
     break;
   case Action::Accept:

@@ -79,6 +79,7 @@ struct Loads {
   double flowRate = 0.0;          ///< volume flow rate through the valve [m^3/s]
   double pressureDrop = 0.0;      ///< transvalvular pressure difference [Pa]
   double longOperationSeconds = 0.0; ///< the sender's total time in long operations [s]
+  std::string rejected;           ///< why the fluid could not take the kinematics ("" when it solved the window)
 };
 
 /// A solver's answer to a Checkpoint command.

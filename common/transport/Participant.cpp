@@ -171,11 +171,12 @@ template <> struct Traits<Loads> {
     c.flow_rate = m.flowRate;
     c.pressure_drop = m.pressureDrop;
     c.long_operation_seconds = m.longOperationSeconds;
+    c.rejected = cstr(m.rejected);
     return c;
   }
   static Loads fromC(const C& c) {
     return Loads{transport::fromC(c.header), readSeq<BodyLoads>(c.bodies), c.flow_rate, c.pressure_drop,
-                 c.long_operation_seconds};
+                 c.long_operation_seconds, c.rejected ? c.rejected : ""};
   }
 };
 

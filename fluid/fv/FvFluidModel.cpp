@@ -115,10 +115,19 @@ public:
     if (stopChanged_) solver_->restartTimeScheme();
     windowStart_.clear();
     for (const auto& b : solver_->bodies()) windowStart_.push_back(b.angle);
-    if (!specs.empty()) moveBodies(bodyStates(bodies), dt);
+    FluidResult r;
+    if (!specs.empty()) {
+      try {
+        moveBodies(bodyStates(bodies), dt);
+      } catch (const fv::MotionRejected& e) {
+        if (!saved_) throw; // a stand-alone run cannot try other kinematics
+        r.rejected = e.what();
+        for (const auto& k : bodies) r.loads.push_back(transport::BodyLoads{k.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
+        return r;
+      }
+    }
     last_ = solver_->step(dt);
     lastKinematics_ = bodies;
-    FluidResult r;
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const fv::BodySpec& spec = *bodySpec[i];
       const fv::PatchLoads l = fv::patchLoads(*solver_, spec.patch, spec.axis.point, spec.axis.direction);

@@ -390,7 +390,12 @@ MotionQuality FvSolver::moveBodies(const std::vector<BodyState>& bodies, const R
     }
     const std::vector<BodyState> before = s_.bodies;
     s_.bodies = bodies; // named in the error of an inverting motion
-    q = movePoints(points, limits);
+    try {
+      q = movePoints(points, limits);
+    } catch (const MotionRejected&) {
+      s_.bodies = before;
+      throw;
+    }
     if (!q.accepted) {
       s_.bodies = before;
       return q;
@@ -405,8 +410,7 @@ MotionQuality FvSolver::movePoints(const std::vector<Vec3>& points, const Remesh
   const ScopedTimer timer(timings_.geometry);
   Mesh& m = *mesh_;
   std::vector<double> swept = m.sweptVolumes(points);
-  std::vector<Vec3> old;
-  if (limits) old = m.points();
+  const std::vector<Vec3> old = m.points(); // restored when the motion is refused
   std::vector<double> volumesBefore; // the first motion: every earlier time level had these
   if (!moving()) volumesBefore = m.cellVolumes();
   m.setPoints(points);
@@ -432,14 +436,16 @@ MotionQuality FvSolver::movePoints(const std::vector<Vec3>& points, const Remesh
       return q;
     }
   } else if (q.invertedCell >= 0) {
-    const Vec3& x = m.cellCentres()[q.invertedCell];
+    const Vec3 x = m.cellCentres()[q.invertedCell];
     std::string angles;
     for (std::size_t b = 0; b < settings_.bodies.size(); ++b)
       angles += common::concat(b ? ", " : "", settings_.bodies[b].name, " ", s_.bodies[b].angle * rad2deg, " deg");
-    FSI_CHECK(false, "fv: the mesh motion inverts cell ", q.invertedCell, " near (", x.x(), ", ", x.y(), ", ", x.z(),
-              ") in step ", s_.steps + 1, " (to t = ", s_.time, " s + dt) with the bodies at ",
-              angles.empty() ? std::string("the given points") : angles,
-              "; the rotation is larger than the mesh can follow without remeshing");
+    m.setPoints(old);
+    throw MotionRejected(common::concat("fv: the mesh motion inverts cell ", q.invertedCell, " near (", x.x(), ", ",
+                                        x.y(), ", ", x.z(), ") in step ", s_.steps + 1, " (to t = ", s_.time,
+                                        " s + dt) with the bodies at ",
+                                        angles.empty() ? std::string("the given points") : angles,
+                                        "; the rotation is larger than the mesh can follow without remeshing"));
   }
   if (!moving()) {
     s_.volume = volumesBefore;

@@ -48,6 +48,13 @@ struct FvTimings {
   double flow = 0.0;     ///< the flow: predictor, pressure correction, diagnostics
 };
 
+/// The bodies' next motion cannot be taken: it inverts a cell, or a mesh made anew for it is still
+/// beyond the remeshing limits. The mesh is left as it was before the motion.
+class MotionRejected final : public fsi::Error {
+public:
+  using fsi::Error::Error;
+};
+
 /// Quality of a moved mesh.
 struct MotionQuality {
   bool accepted = true;         ///< the motion was applied (within the limits, when there were any)
@@ -117,13 +124,13 @@ public:
   /// Moves the bodies to their state at the end of the next step (one per settings().bodies):
   /// the mesh follows by the mesh motion, the body walls take the rigid-body velocity. With
   /// `limits`, a motion that would cross one (or invert a cell) is not applied (`accepted` false:
-  /// nothing changed); without, an inverted cell is an error as for movePoints().
+  /// nothing changed); without, an inverted cell is a MotionRejected as for movePoints().
   MotionQuality moveBodies(const std::vector<BodyState>& bodies, const RemeshSpec* limits = nullptr);
   /// Moves the mesh points to their position at the end of the next step. The single entry point
   /// of a moved mesh: adds the volumes the faces sweep to the step's mesh fluxes, keeps the old
   /// volumes, and refreshes every geometric factor (gradients, pressure matrix and solver).
-  /// Throws fsi::Error naming the cell and its position if the motion inverts a cell, unless
-  /// `limits` are given (then see moveBodies()).
+  /// Throws MotionRejected naming the cell and its position if the motion inverts a cell (the
+  /// points left as they were), unless `limits` are given (then see moveBodies()).
   MotionQuality movePoints(const std::vector<Vec3>& points, const RemeshSpec* limits = nullptr);
   /// The bodies' states (their angles in the mesh at first).
   const std::vector<BodyState>& bodies() const { return s_.bodies; }

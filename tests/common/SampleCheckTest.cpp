@@ -95,8 +95,11 @@ TEST(SampleCheck, SolverRefusesCommandsOutOfOrderOrWithBadContent) {
   EXPECT_NE(check.judge(cmd(Action::Repeat, 0, 1)).reason.find("out of order"), std::string::npos);
   check.done(cmd(Action::Advance, 0, 0));
   EXPECT_EQ(check.judge(cmd(Action::Repeat, 0, 1)).kind, Verdict::Kind::Accept);
-  EXPECT_NE(check.judge(cmd(Action::Repeat, 0, 2)).reason.find("expected repeat of window 0 iteration 1"),
+  EXPECT_EQ(check.judge(cmd(Action::Repeat, 0, 3)).kind, Verdict::Kind::Accept); // numbers may be skipped
+  check.done(cmd(Action::Repeat, 0, 3));
+  EXPECT_NE(check.judge(cmd(Action::Repeat, 0, 2)).reason.find("expected repeat of window 0 after iteration 3"),
             std::string::npos);
+  EXPECT_NE(check.judge(cmd(Action::Repeat, 0, 3)).reason.find("out of order"), std::string::npos);
   EXPECT_EQ(check.judge(cmd(Action::Advance, 1, 0)).kind, Verdict::Kind::Accept);
   EXPECT_EQ(check.judge(cmd(Action::Checkpoint, 0, 0)).kind, Verdict::Kind::Accept);
   EXPECT_NE(check.judge(cmd(Action::Stop, 1, 0)).reason.find("out of order"), std::string::npos);

@@ -12,6 +12,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
 #include <unistd.h>
 
 using namespace fsi;
@@ -40,11 +41,51 @@ struct Trajectory {
   }
 };
 
-/// Runs `windows` windows of a case in-process (no DDS) and returns the left leaflet's trajectory.
-Trajectory runCase(const std::string& toml, int windows, double dt) {
+/// Decides whether the fluid refuses a solve: (window start t [s], kinematics, solves so far).
+using Refusal = std::function<bool(double, const std::vector<transport::BodyKinematics>&, int)>;
+
+/// A fluid that refuses the kinematics `refuse` picks, as a mesh that cannot follow a motion
+/// does (zero loads and a reason), and otherwise is the model it wraps.
+class RefusingFluid final : public fluid::FluidModel {
+public:
+  RefusingFluid(std::unique_ptr<fluid::FluidModel> inner, Refusal refuse)
+      : inner_(std::move(inner)), refuse_(std::move(refuse)) {}
+  fluid::FluidResult advance(double t, double dt, const std::vector<transport::BodyKinematics>& bodies) override {
+    if (refuse_(t, bodies, solves_++)) {
+      ++refused;
+      fluid::FluidResult r;
+      r.rejected = "the motion would invert a cell";
+      for (const auto& b : bodies) r.loads.push_back(transport::BodyLoads{b.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
+      return r;
+    }
+    return inner_->advance(t, dt, bodies);
+  }
+  void saveState() override { inner_->saveState(); }
+  void restoreState() override { inner_->restoreState(); }
+  void accept(double t) override { inner_->accept(t); }
+  void writeCheckpoint(common::ByteWriter& out) const override { inner_->writeCheckpoint(out); }
+  void readCheckpoint(common::ByteReader& in) override { inner_->readCheckpoint(in); }
+  int refused = 0; ///< solves refused so far
+
+private:
+  std::unique_ptr<fluid::FluidModel> inner_;
+  Refusal refuse_;
+  int solves_ = 0;
+};
+
+/// Runs `windows` windows of a case in-process (no DDS) and returns the left leaflet's trajectory;
+/// with `refuse`, the fluid refuses the kinematics it picks and `refused` counts them.
+Trajectory runCase(const std::string& toml, int windows, double dt, const Refusal& refuse = {},
+                   int* refused = nullptr) {
   const auto config = common::Config::fromString(toml, lumpedCase() / "case.toml");
   auto structure = structure::makeStructureModel(config);
-  auto fluid = fluid::makeFluidModel(config, {});
+  std::unique_ptr<fluid::FluidModel> fluid = fluid::makeFluidModel(config, {});
+  RefusingFluid* refusing = nullptr;
+  if (refuse) {
+    auto r = std::make_unique<RefusingFluid>(std::move(fluid), refuse);
+    refusing = r.get();
+    fluid = std::move(r);
+  }
   coupler::LocalSolverLink link(*structure, *fluid);
   auto scheme = coupler::makeCouplingScheme(config, link);
   config.rejectUnknown({"structure", "fluid", "coupling"});
@@ -57,6 +98,7 @@ Trajectory runCase(const std::string& toml, int windows, double dt) {
     t.alpha.push_back(r.kinematics.at(0).alpha);
     t.iterations.push_back(r.iterations);
   }
+  if (refused) *refused = refusing ? refusing->refused : 0;
   return t;
 }
 
@@ -222,4 +264,64 @@ TEST(CouplingScheme, RampedRelaxationFollowsTheStrongSolutionMoreClosely) {
   std::printf("largest angle difference from strong coupling: w = 0.01 %.3e rad, ramp %.3e rad\n", lagConstant,
               lagRamped);
   EXPECT_LT(lagRamped, 0.5 * lagConstant); // measured: 2.34e-2 rad vs 7.2e-3 rad
+}
+
+TEST(CouplingScheme, StrongCouplingStepsBackWhenTheFluidRefusesAnIterate) {
+  const int windows = 300;
+  const double dt = 2e-5;
+  const std::string iqn = lumped("scheme = \"strong\"\nacceleration = \"iqn-ils\"\nrel_tolerance = 1e-10\n"
+                                 "abs_tolerance_theta = 1e-13\nabs_tolerance_omega = 1e-10\nmax_iterations = 200\n");
+  const auto free = runCase(iqn, windows, dt);
+  // every third solve after the first window refused: first iterates (the structure's prediction)
+  // and accelerated ones alike
+  int refused = 0;
+  const auto refusing =
+      runCase(iqn, windows, dt, [](double t, const auto&, int solve) { return t > 0.0 && solve % 3 == 2; }, &refused);
+  double d = 0.0;
+  for (int n = 0; n < windows; ++n) d = std::max(d, std::abs(refusing.theta[n] - free.theta[n]));
+  EXPECT_LT(d, 1e-9); // the same fixed point in every window
+  EXPECT_GT(refused, windows / 2);
+  EXPECT_GT(free.theta.back(), kClosed + 0.01);
+  EXPECT_GT(refusing.meanIterations(), free.meanIterations()); // the refused solves count
+  std::printf("every third solve refused: %d refused, %.2f iterations per window (%.2f without), max |dθ| %.2e\n",
+              refused, refusing.meanIterations(), free.meanIterations(), d);
+  // the first solve of every window refused: the structure's prediction is pulled back toward
+  // the window's start state, and the window still converges to the same kinematics
+  double lastT = 0.0;
+  const auto firstRefused = runCase(
+      iqn, windows, dt,
+      [&lastT](double t, const auto&, int) {
+        const bool first = t > lastT;
+        lastT = std::max(lastT, t);
+        return first;
+      },
+      &refused);
+  EXPECT_EQ(refused, windows - 1);
+  d = 0.0;
+  for (int n = 0; n < windows; ++n) d = std::max(d, std::abs(firstRefused.theta[n] - free.theta[n]));
+  EXPECT_LT(d, 1e-9);
+  std::printf("first solves refused: %.2f iterations per window, max |dθ| %.2e\n", firstRefused.meanIterations(), d);
+}
+
+TEST(CouplingScheme, ARefusedIterateStopsTheRunWhenNoStepBackHelps) {
+  const std::string strong = lumped("scheme = \"strong\"\nacceleration = \"iqn-ils\"\n");
+  // refused from window 1 on, whatever the kinematics
+  try {
+    runCase(strong, 5, 2e-5, [](double t, const auto&, int) { return t > 0.0; });
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("could not take the kinematics of window 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("the motion would invert a cell"), std::string::npos) << what;
+  }
+  // weak coupling has no other kinematics to offer
+  try {
+    runCase(lumped("scheme = \"weak\"\n"), 5, 2e-5, [](double t, const auto&, int) { return t > 0.0; });
+    FAIL() << "expected an error";
+  } catch (const Error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("could not take the kinematics of window 1 (t = 2e-05 s): the motion would invert a cell"),
+              std::string::npos)
+        << what;
+  }
 }

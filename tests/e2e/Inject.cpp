@@ -74,7 +74,7 @@ Sender senderOf(Participant& p, const std::string& runId, const std::string& kin
   const std::vector<BodyKinematics> disc{{"disc", 0.5, 0, 0, false}};
   auto constant = [](auto sample) { return [sample](long) { return sample; }; };
   auto loadsOf = [&](Header h, std::vector<BodyLoads> b, double flow) {
-    return publish<Loads>(p, topics::loads, constant(Loads{h, std::move(b), flow, 0.0, 0.0}));
+    return publish<Loads>(p, topics::loads, constant(Loads{h, std::move(b), flow, 0.0, 0.0, ""}));
   };
   auto kinematicsOf = [&](Header h, std::vector<BodyKinematics> b) {
     return publish<Kinematics>(p, topics::kinematics, constant(Kinematics{h, std::move(b), 0.0}));
@@ -111,7 +111,7 @@ Sender senderOf(Participant& p, const std::string& runId, const std::string& kin
     return publish<Loads>(p, topics::loads, [runId](long k) {
       auto l = loads();
       l[0].momentPressure = l[1].momentPressure = 3e-3;
-      return Loads{{runId, static_cast<std::uint32_t>(k % 20000), 0}, l, 0.0, 0.0, 0.0};
+      return Loads{{runId, static_cast<std::uint32_t>(k % 20000), 0}, l, 0.0, 0.0, 0.0, ""};
     });
   throw Error("fsi-test-inject: unknown kind " + kind);
 }

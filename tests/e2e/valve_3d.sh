@@ -6,15 +6,16 @@
 # closed stop the slot between the central faces is a structured block (about 110-120k coarse
 # cells; with slot_block_width = 0, small unstructured cells: 420k). Both leaflets must move alike (the
 # model is symmetric), the face fluxes must be divergence-free after each remesh, the edges'
-# pressure differences must be written. Strong coupling (IQN-ILS), 4 windows from rest at the
-# same angle: every window must converge.
+# pressure differences must be written. Strong coupling (IQN-ILS), 4 windows at the same angle,
+# started impulsively at 10 rad/s: every window must converge, although an accelerated iterate
+# may ask for more motion than the mesh can take (the fluid refuses it, the coupler steps back).
 source "$(dirname "$0")/lib.sh"
 case_dir="$FSI_SOURCE/cases/sjm27_3d"
 start=(--set fluid.mesh_parameters.mesh_level=0 --set structure.gamma=0.6 --set structure.initial_deg=24.85
        --set fluid.bodies.left.mesh_angle_deg=24.85 --set fluid.bodies.right.mesh_angle_deg=24.85
        --set fluid.patches.inlet.pressure_table="$FSI_SOURCE/tests/e2e/cases/valve_step_pressure.csv")
 weak=(--set coupling.scheme=weak --set time.end=3e-4 --set structure.initial_omega=40 --set fluid.remesh.min_volume_ratio=0.9)
-strong=(--set coupling.scheme=strong --set time.end=8e-5)
+strong=(--set coupling.scheme=strong --set time.end=8e-5 --set structure.initial_omega=10)
 for scheme in weak strong; do
   declare -n extra=$scheme
   run_within 280 "$case_dir" --out "$work/$scheme" "${start[@]}" "${extra[@]}" > "$work/$scheme.txt" 2>&1 ||
@@ -39,6 +40,8 @@ for n, windows in (("weak", 15), ("strong", 4)):
     if not all(math.isfinite(float(dp[k])) for k in dp): print(f"{n}: edge pressure differences not finite"); ok = False
     if n == "strong":
         if [int(r["window"]) for r in rows if r["converged"] != "1"]: print("strong: unconverged windows"); ok = False
+        refused = open(f"{work}/{n}/coupler.log").read().count("the fluid could not take iterate")
+        print(f"strong: {refused} iterates refused by the fluid")
         continue
     if not left > 25.0: print(f"weak: the left leaflet is at {left} deg"); ok = False
     remeshes = list(csv.DictReader(open(f"{work}/{n}/remesh.csv")))
@@ -52,5 +55,5 @@ for n, windows in (("weak", 15), ("strong", 4)):
         if not float(r["divergence_after"]) < 1e-9: print(f"{n}: face fluxes not divergence-free after the remesh"); ok = False
 sys.exit(0 if ok else 1)
 PYEOF
-pass "3-D valve: weak coupling through remeshes near the closed stop, strong converging"
+pass "3-D valve: weak coupling through remeshes near the closed stop, strong converging from an impulsive start"
 echo "$checks passed, 0 failed"

@@ -102,12 +102,14 @@ MotionQuality Remesher::move(FvSolver& solver, const std::vector<BodyState>& nex
                   "; on the new mesh: ", describe(r.after), "; ", r.meshSeconds, " s meshing, ", r.transferSeconds,
                   " s transfer, ", r.projectionSeconds, " s set-up and projection (divergence ",
                   r.report.divergenceBefore, " -> ", r.report.divergenceAfter, ")");
-  FSI_CHECK(r.after.accepted, "fv: the mesh made anew from ", script_, " with ", describe(bodies_, r.angles), " at t = ", r.time,
-            " s is still beyond the [fluid.remesh] limits after the next motion (", describe(r.after),
-            "; limits: min_volume_ratio ", spec_.minVolumeRatio, ", max_non_orthogonality ",
-            spec_.maxNonOrthogonality, " deg, max_skewness ", spec_.maxSkewness,
-            "): refine the geometry script's mesh near the bodies, shorten the step, or relax the limits");
   records_.push_back(r);
+  if (!r.after.accepted)
+    throw MotionRejected(common::concat(
+        "fv: the mesh made anew from ", script_, " with ", describe(bodies_, r.angles), " at t = ", r.time,
+        " s is still beyond the [fluid.remesh] limits after the next motion (", describe(r.after),
+        "; limits: min_volume_ratio ", spec_.minVolumeRatio, ", max_non_orthogonality ", spec_.maxNonOrthogonality,
+        " deg, max_skewness ", spec_.maxSkewness,
+        "): refine the geometry script's mesh near the bodies, shorten the step, or relax the limits"));
   return r.after;
 }
 

@@ -47,7 +47,8 @@ public:
   /// Moves the solver's bodies to `next` (their state at the end of the step dt [s]); where the
   /// moved mesh would cross a limit or invert a cell, first makes the mesh anew at the bodies'
   /// present angles, carries the flow over to it and calls `remeshed`; logs and records it.
-  /// fsi::Error naming the angles if the motion still crosses a limit on the new mesh.
+  /// MotionRejected naming the angles if the motion still crosses a limit on the new mesh (which
+  /// stays, recorded).
   MotionQuality move(FvSolver& solver, const std::vector<BodyState>& next, double dt,
                      const RemeshedHook& remeshed = {});
   /// Makes the mesh anew at the bodies' present angles and carries the flow over to it (the

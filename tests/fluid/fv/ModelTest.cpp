@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -241,6 +242,32 @@ TEST(FvModel, MotionThatInvertsACellStopsTheRun) {
   EXPECT_GT(dataRows(dir / "out" / "forces.csv"), 0);
 }
 
+// In a coupled run a motion the mesh cannot follow is refused, not fatal: the answer says why,
+// and the window repeated from its saved state is bit-identical to one that never saw it.
+TEST(FvModel, CoupledModelRefusesAMotionItCannotFollow) {
+  const auto mesh = coarsePlate("model_refusing");
+  const Config c = Config::fromString(plateCase(mesh, ""), mesh.parent_path() / "case.toml");
+  const double deg = 3.14159265358979 / 180.0;
+  const std::vector<fsi::transport::BodyKinematics> fine{{"plate", 30.5 * deg, 100.0, 0.0, false}};
+  auto model = makeFvFluidModel(c, {});
+  model->saveState();
+  const FluidResult taken = model->advance(0.0, 1e-4, fine);
+  EXPECT_TRUE(taken.rejected.empty()) << taken.rejected;
+  model->restoreState();
+  const FluidResult refused = model->advance(0.0, 1e-4, {{"plate", -60.0 * deg, 0.0, 0.0, false}});
+  EXPECT_TRUE(contains(refused.rejected, "inverts cell") && contains(refused.rejected, "plate -60 deg"))
+      << refused.rejected;
+  ASSERT_EQ(refused.loads.size(), 1u);
+  EXPECT_EQ(refused.loads[0].body, "plate");
+  EXPECT_EQ(refused.loads[0].momentPressure, 0.0);
+  model->restoreState();
+  const FluidResult again = model->advance(0.0, 1e-4, fine);
+  EXPECT_EQ(again.loads[0].momentPressure, taken.loads[0].momentPressure);
+  EXPECT_EQ(again.loads[0].momentViscous, taken.loads[0].momentViscous);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(again.loads[0].force[k], taken.loads[0].force[k]);
+  EXPECT_EQ(again.pressureDrop, taken.pressureDrop);
+}
+
 namespace {
 
 /// The plate case meshed from a copy of the hinged-plate geometry script in `dir` (`tail`
@@ -282,4 +309,24 @@ TEST(FvModel, RemeshingErrorsNameTheScriptAndTheAngles) {
       standaloneError(remeshCase(dir, "angle_deg", motion, "enabled = true\nmin_volume_ratio = 0.99999\n"), out);
   EXPECT_TRUE(contains(strict, "plate.geo") && contains(strict, "plate 30 deg") && contains(strict, "min_volume_ratio"))
       << strict;
+}
+
+// With remeshing, a motion that even the mesh made anew cannot take is refused; the window's
+// repeats then start from that new mesh, which takes a smaller motion.
+TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_refusing_remesh");
+  const Config c = Config::fromString(remeshCase(dir, "angle_deg", "", "enabled = true\nmin_volume_ratio = 0.9\n"),
+                                      dir / "case.toml");
+  const double deg = 3.14159265358979 / 180.0;
+  auto model = makeFvFluidModel(c, {});
+  model->saveState();
+  const FluidResult refused = model->advance(0.0, 1e-4, {{"plate", 45.0 * deg, 0.0, 0.0, false}});
+  EXPECT_TRUE(contains(refused.rejected, "still beyond the [fluid.remesh] limits") &&
+              contains(refused.rejected, "plate 30 deg"))
+      << refused.rejected;
+  model->restoreState();
+  const FluidResult taken = model->advance(0.0, 1e-4, {{"plate", 30.01 * deg, 1.0, 0.0, false}});
+  EXPECT_TRUE(taken.rejected.empty()) << taken.rejected;
+  EXPECT_TRUE(std::isfinite(taken.loads.at(0).momentPressure));
+  EXPECT_NE(taken.loads.at(0).momentPressure, 0.0);
 }
