@@ -44,7 +44,7 @@ def leaflet(p, ns=4000, nn=16):
     rc = R - clearance
     s_central = (g / 2 - yh - t / 2 * math.sin(thc)) / math.cos(thc)
     y_open = yh + s_central * math.cos(tho) + t / 2 * math.sin(tho)
-    z_end = math.sqrt(rc * rc - y_open * y_open) - 0.02e-3
+    z_end = math.sqrt(rc * rc - y_open * y_open) - p["leaflet_end_clearance"]
     s_lo = (g / 2 - yh - t) / math.cos(thc)
     s_hi = (rc - yh + t) / math.cos(thc)
     ds, dn = (s_hi - s_lo) / ns, t / nn
@@ -75,6 +75,7 @@ def main():
     differ = [n for n in p if n in p3 and not n.startswith("mesh_") and n != "gap_cells" and p3[n] != p[n]]
     if differ:
         sys.exit("leaflet_inertia.py: valve2d.geo and ../sjm27_3d/valve3d.geo differ in " + ", ".join(differ))
+    p["leaflet_end_clearance"] = p3["leaflet_end_clearance"]  # the flat ends exist in 3-D only
     for arg in sys.argv[1:]:
         name, _, value = arg.partition("=")
         if name not in p or not value:

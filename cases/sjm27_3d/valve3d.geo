@@ -20,6 +20,7 @@ DefineConstant[
   leaflet_thickness = {0.95e-3, Name "leaflet_thickness"},
   leaflet_gap = {0.07e-3, Name "leaflet_gap"},
   leaflet_clearance = {0.15e-3, Name "leaflet_clearance"},
+  leaflet_end_clearance = {0.12e-3, Name "leaflet_end_clearance"}, // flat ends inside the open corners' span [m]
   leaflet_chord = {0, Name "leaflet_chord"},
   ventricular_length = {10e-3, Name "ventricular_length"},
   sinus_diameter_ratio = {1.41, Name "sinus_diameter_ratio"},
@@ -116,7 +117,7 @@ BooleanIntersection(17) = { Volume{15}; Delete; }{ Volume{13}; Delete; };
 // flat ends |z| <= zEnd: the central faces end on them, short of the open-stop cut
 snc = Sin(thc); csc = Cos(thc);
 yo = yh + (g / 2 - yh - t / 2 * snc) / csc * Cos(tho) + t / 2 * Sin(tho);  // largest |y| of the central face when open
-zEnd = Sqrt(Rc^2 - yo^2) - 0.02e-3;
+zEnd = Sqrt(Rc^2 - yo^2) - leaflet_end_clearance;
 Box(18) = {-big, -big, -zEnd, 2 * big, 2 * big, 2 * zEnd};
 BooleanIntersection(16) = { Volume{17}; Delete; }{ Volume{18}; Delete; };
 leafL[] = Symmetry {0, 1, 0, 0} { Duplicata { Volume{16}; } };
