@@ -155,7 +155,7 @@ public:
       atStop_[k.body] = k.atStop;
     }
     if (!outputs_) return;
-    if (accepted_ % output_.forcesInterval == 0) outputs_->writeRows(t, *solver_, last_.courant);
+    if (accepted_ % output_.forcesInterval == 0) outputs_->writeRows(t, *solver_, last_.courant, last_.courantAt);
     const bool atInterval = output_.vtkInterval > 0 && accepted_ % output_.vtkInterval == 0;
     if (atInterval) outputs_->writeVtk(t, *solver_);
     else outputs_->writeVtkAtAngles(t, *solver_, windowStart_);

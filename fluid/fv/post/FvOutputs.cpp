@@ -45,7 +45,7 @@ FvOutputs::FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& s
     fc.push_back(mesh.patches()[p].name + "_flow");
     fc.push_back(mesh.patches()[p].name + "_pmean");
   }
-  fc.push_back("courant");
+  for (const char* c : {"courant", "courant_x", "courant_y", "courant_z"}) fc.push_back(c);
   flow_ = std::make_unique<common::CsvWriter>(dir / "flow.csv", fc);
   vtk_ = std::make_unique<VtkWriter>(dir / "vtk", "fluid");
   if (!settings_.pressureDifferences.empty()) {
@@ -58,7 +58,7 @@ FvOutputs::FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& s
 
 FvOutputs::~FvOutputs() = default;
 
-void FvOutputs::writeRows(double t, const FvSolver& solver, double courant) {
+void FvOutputs::writeRows(double t, const FvSolver& solver, double courant, const Vec3& courantAt) {
   std::vector<double> row{t};
   auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   for (const auto& p : forcePatches_) {
@@ -91,7 +91,7 @@ void FvOutputs::writeRows(double t, const FvSolver& solver, double courant) {
     frow.push_back(patchFlowRate(solver, mesh.patches()[p].name));
     frow.push_back(patchMeanPressure(solver, mesh.patches()[p].name));
   }
-  frow.push_back(courant);
+  frow.insert(frow.end(), {courant, courantAt.x(), courantAt.y(), courantAt.z()});
   flow_->row(frow);
   if (differences_) {
     std::vector<double> drow{t};

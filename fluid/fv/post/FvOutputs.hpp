@@ -27,8 +27,8 @@ public:
   FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& settings, const FvSolver& solver);
   ~FvOutputs();
   /// Writes a row of forces.csv, probes.csv, flow.csv and pressure_difference.csv at time t [s];
-  /// `courant` of the last step.
-  void writeRows(double t, const FvSolver& solver, double courant);
+  /// the largest Courant number of the last step, `courant`, and the centre of its cell, `courantAt` [m].
+  void writeRows(double t, const FvSolver& solver, double courant, const Vec3& courantAt);
   /// Writes a VTK snapshot at time t [s].
   void writeVtk(double t, const FvSolver& solver);
   /// Writes a VTK snapshot at time t [s] when a body passed one of `[fluid.output] vtk_angles_deg`
