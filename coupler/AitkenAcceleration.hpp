@@ -14,6 +14,8 @@ public:
   void newWindow() override;
   Eigen::VectorXd next(const Eigen::VectorXd& x, const Eigen::VectorXd& xt) override;
   void windowConverged() override {}
+  /// Starts again from w0 at the next iteration (the last step was not this method's).
+  void forget() override { previousResidual_.resize(0); }
   /// Factor used in the last iteration.
   double factor() const { return w_; }
 

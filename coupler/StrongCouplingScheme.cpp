@@ -50,10 +50,13 @@ std::vector<transport::BodyKinematics> between(const std::vector<transport::Body
 transport::Loads StrongCouplingScheme::retreat(Step& step, std::vector<transport::BodyKinematics>& x,
                                                const std::vector<transport::BodyKinematics>& anchor,
                                                const std::vector<transport::BodyKinematics>& target,
-                                               transport::Loads loads, int& retreats) {
-  // the rejected iterate's secants described it poorly: start the quasi-Newton model afresh
-  acceleration_->forget();
+                                               transport::Loads loads, int& retreats, bool fromAcceleration) {
+  // an accelerated iterate refused: its secants described the map poorly, start the model afresh
+  if (fromAcceleration) acceleration_->forget();
   double fraction = std::min(settings_.acceleration.relaxation, 0.5);
+  // a method without secants proposes that very step: the first try is then half of it
+  const Eigen::VectorXd refused = stack(x), first = stack(between(anchor, target, fraction));
+  if ((refused - first).norm() <= 1e-12 * (1.0 + refused.norm())) fraction *= 0.5;
   for (int tries = 1; !loads.rejected.empty(); ++tries, fraction *= 0.5) {
     FSI_CHECK(tries <= maxRetreats, "coupling: the fluid could not take the kinematics of window ", step.window,
               " (t = ", step.t, " s), not even ", fraction * 2.0, " of the way from the last it took: ", loads.rejected);
@@ -83,7 +86,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     // the predicted motion is more than the mesh can take: pull it back toward no motion at all
     FSI_CHECK(!lastKinematics_.empty(), "coupling: the fluid could not take the kinematics of window ", window,
               " (t = ", t, " s): ", loads.rejected);
-    loads = retreat(step, x, lastKinematics_, std::vector<transport::BodyKinematics>(x), loads, retreats);
+    loads = retreat(step, x, lastKinematics_, std::vector<transport::BodyKinematics>(x), loads, retreats, false);
   }
   Eigen::VectorXd previousMoments = momentsOf(blend(predicted, loads.bodies, 0.0));
 
@@ -112,7 +115,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     previousMoments = momentsOf(loads.bodies);
     loads = link_.solveFluid(step, x);
     // in place of the rejected proposal, a relaxed fixed-point step toward the structure's answer
-    if (!loads.rejected.empty()) loads = retreat(step, x, taken, xt, loads, retreats);
+    if (!loads.rejected.empty()) loads = retreat(step, x, taken, xt, loads, retreats, true);
   }
   acceleration_->windowConverged();
   lastKinematics_ = structure.bodies;

@@ -35,16 +35,19 @@ public:
 
   /// Tries after a rejected iterate before the run stops.
   static constexpr int maxRetreats = 12;
+  static_assert(maxRetreats <= static_cast<int>(transport::maxIterationSkip), "the solvers would refuse the numbers");
 
 private:
   std::vector<transport::BodyLoads> predictLoads() const;
   /// The fluid's answer `loads` to x was a rejection: sets x to anchor + s (target − anchor), s
-  /// the relaxation (at most ½) halved on each further rejection, until the fluid takes it
-  /// (each try a new iteration of `step`); returns the loads; counts the tries in `retreats`.
+  /// the relaxation (at most ½; half of it if x was that step already) halved on each further
+  /// rejection, until the fluid takes it (each try a new iteration of `step`); returns the loads;
+  /// counts the tries in `retreats`. `fromAcceleration`: x was the acceleration's, whose
+  /// information is then dropped.
   transport::Loads retreat(Step& step, std::vector<transport::BodyKinematics>& x,
                            const std::vector<transport::BodyKinematics>& anchor,
                            const std::vector<transport::BodyKinematics>& target, transport::Loads loads,
-                           int& retreats);
+                           int& retreats, bool fromAcceleration);
 
   SolverLink& link_;
   CouplingSettings settings_;

@@ -50,8 +50,10 @@ transport::Verdict CommandCheck::judge(const transport::Command& c) const {
     break;
   case Action::Repeat:
     // later iterations may skip numbers: a retried fluid solve takes one the structure never sees
-    inOrder = last_ && w == last_->window && i > last_->iteration;
-    expected = last_ ? concat("repeat of window ", last_->window, " after iteration ", last_->iteration)
+    inOrder = last_ && w == last_->window && i > last_->iteration &&
+              i - last_->iteration <= transport::maxIterationSkip + 1;
+    expected = last_ ? concat("repeat of window ", last_->window, " after iteration ", last_->iteration, " (at most ",
+                              last_->iteration + transport::maxIterationSkip + 1, ")")
                      : std::string("an advance first");
     break;
   case Action::Accept:

@@ -13,7 +13,7 @@ namespace fsi::common {
 
 namespace {
 constexpr char magic[8] = {'F', 'S', 'I', 'C', 'K', 'P', 'T', '\n'};
-constexpr std::uint32_t formatVersion = 1;
+constexpr std::uint32_t formatVersion = 2; // 2: the strong scheme keeps the last accepted kinematics
 } // namespace
 
 CheckpointFile writeCheckpointPart(const std::filesystem::path& folder, const CheckpointPart& part) {

@@ -34,6 +34,10 @@ struct Header {
   bool sameStep(const Header& o) const { return runId == o.runId && window == o.window && iteration == o.iteration; }
 };
 
+/// Most iteration numbers a solver's consecutive repeats of one window may skip (a coupler's
+/// fluid solves that retry refused kinematics take numbers the structure never sees).
+constexpr std::uint32_t maxIterationSkip = 16;
+
 /// Kinematics of one rigid body.
 struct BodyKinematics {
   std::string body;       ///< body name

@@ -10,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <unistd.h>
 
 using namespace fsi;
@@ -45,19 +47,27 @@ struct Trajectory {
 using Refusal = std::function<bool(double, const std::vector<transport::BodyKinematics>&, int)>;
 
 /// A fluid that refuses the kinematics `refuse` picks, as a mesh that cannot follow a motion
-/// does (zero loads and a reason), and otherwise is the model it wraps.
+/// does, and otherwise is the model it wraps. A refused answer's moments are NaN, so that a
+/// scheme that took them would fail; `resent` counts refused kinematics sent again unchanged
+/// (those within round-off of the last ones taken, which a real fluid would take, aside).
 class RefusingFluid final : public fluid::FluidModel {
 public:
   RefusingFluid(std::unique_ptr<fluid::FluidModel> inner, Refusal refuse)
       : inner_(std::move(inner)), refuse_(std::move(refuse)) {}
   fluid::FluidResult advance(double t, double dt, const std::vector<transport::BodyKinematics>& bodies) override {
+    if (!lastRefused_.empty() && distance(bodies, lastRefused_) == 0.0) ++resent;
+    lastRefused_.clear();
     if (refuse_(t, bodies, solves_++)) {
       ++refused;
+      // kinematics within round-off of the last taken would be taken by a fluid that refuses motions
+      if (lastTaken_.empty() || distance(bodies, lastTaken_) > 1e-10) lastRefused_ = bodies;
       fluid::FluidResult r;
       r.rejected = "the motion would invert a cell";
-      for (const auto& b : bodies) r.loads.push_back(transport::BodyLoads{b.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
+      const double nan = std::numeric_limits<double>::quiet_NaN();
+      for (const auto& b : bodies) r.loads.push_back(transport::BodyLoads{b.body, nan, nan, {0.0, 0.0, 0.0}});
       return r;
     }
+    lastTaken_ = bodies;
     return inner_->advance(t, dt, bodies);
   }
   void saveState() override { inner_->saveState(); }
@@ -66,17 +76,26 @@ public:
   void writeCheckpoint(common::ByteWriter& out) const override { inner_->writeCheckpoint(out); }
   void readCheckpoint(common::ByteReader& in) override { inner_->readCheckpoint(in); }
   int refused = 0; ///< solves refused so far
+  int resent = 0;  ///< refused kinematics sent again unchanged
 
 private:
   std::unique_ptr<fluid::FluidModel> inner_;
   Refusal refuse_;
   int solves_ = 0;
+  std::vector<transport::BodyKinematics> lastRefused_, lastTaken_;
+  /// Largest difference of θ [rad] and ω [rad/s] between two sets of kinematics.
+  static double distance(const std::vector<transport::BodyKinematics>& a, const std::vector<transport::BodyKinematics>& b) {
+    double d = 0.0;
+    for (std::size_t i = 0; i < a.size() && i < b.size(); ++i)
+      d = std::max({d, std::abs(a[i].theta - b[i].theta), std::abs(a[i].omega - b[i].omega)});
+    return d;
+  }
 };
 
 /// Runs `windows` windows of a case in-process (no DDS) and returns the left leaflet's trajectory;
 /// with `refuse`, the fluid refuses the kinematics it picks and `refused` counts them.
 Trajectory runCase(const std::string& toml, int windows, double dt, const Refusal& refuse = {},
-                   int* refused = nullptr) {
+                   int* refused = nullptr, int* resent = nullptr) {
   const auto config = common::Config::fromString(toml, lumpedCase() / "case.toml");
   auto structure = structure::makeStructureModel(config);
   std::unique_ptr<fluid::FluidModel> fluid = fluid::makeFluidModel(config, {});
@@ -99,6 +118,7 @@ Trajectory runCase(const std::string& toml, int windows, double dt, const Refusa
     t.iterations.push_back(r.iterations);
   }
   if (refused) *refused = refusing ? refusing->refused : 0;
+  if (resent) *resent = refusing ? refusing->resent : 0;
   return t;
 }
 
@@ -274,13 +294,14 @@ TEST(CouplingScheme, StrongCouplingStepsBackWhenTheFluidRefusesAnIterate) {
   const auto free = runCase(iqn, windows, dt);
   // every third solve after the first window refused: first iterates (the structure's prediction)
   // and accelerated ones alike
-  int refused = 0;
-  const auto refusing =
-      runCase(iqn, windows, dt, [](double t, const auto&, int solve) { return t > 0.0 && solve % 3 == 2; }, &refused);
+  int refused = 0, resent = 0;
+  const auto refusing = runCase(
+      iqn, windows, dt, [](double t, const auto&, int solve) { return t > 0.0 && solve % 3 == 2; }, &refused, &resent);
   double d = 0.0;
   for (int n = 0; n < windows; ++n) d = std::max(d, std::abs(refusing.theta[n] - free.theta[n]));
   EXPECT_LT(d, 1e-9); // the same fixed point in every window
   EXPECT_GT(refused, windows / 2);
+  EXPECT_EQ(resent, 0); // every step back differs from the refused iterate
   EXPECT_GT(free.theta.back(), kClosed + 0.01);
   EXPECT_GT(refusing.meanIterations(), free.meanIterations()); // the refused solves count
   std::printf("every third solve refused: %d refused, %.2f iterations per window (%.2f without), max |dθ| %.2e\n",
@@ -295,8 +316,9 @@ TEST(CouplingScheme, StrongCouplingStepsBackWhenTheFluidRefusesAnIterate) {
         lastT = std::max(lastT, t);
         return first;
       },
-      &refused);
+      &refused, &resent);
   EXPECT_EQ(refused, windows - 1);
+  EXPECT_EQ(resent, 0);
   d = 0.0;
   for (int n = 0; n < windows; ++n) d = std::max(d, std::abs(firstRefused.theta[n] - free.theta[n]));
   EXPECT_LT(d, 1e-9);
@@ -312,6 +334,7 @@ TEST(CouplingScheme, ARefusedIterateStopsTheRunWhenNoStepBackHelps) {
   } catch (const Error& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("could not take the kinematics of window 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("not even"), std::string::npos) << what; // after every step back
     EXPECT_NE(what.find("the motion would invert a cell"), std::string::npos) << what;
   }
   // weak coupling has no other kinematics to offer

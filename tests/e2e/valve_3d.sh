@@ -42,6 +42,7 @@ for n, windows in (("weak", 15), ("strong", 4)):
         if [int(r["window"]) for r in rows if r["converged"] != "1"]: print("strong: unconverged windows"); ok = False
         refused = open(f"{work}/{n}/coupler.log").read().count("the fluid could not take iterate")
         print(f"strong: {refused} iterates refused by the fluid")
+        if refused < 1: print("strong: no iterate refused (the step-back path is not covered)"); ok = False
         continue
     if not left > 25.0: print(f"weak: the left leaflet is at {left} deg"); ok = False
     remeshes = list(csv.DictReader(open(f"{work}/{n}/remesh.csv")))

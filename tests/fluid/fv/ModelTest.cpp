@@ -318,7 +318,7 @@ TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
   const Config c = Config::fromString(remeshCase(dir, "angle_deg", "", "enabled = true\nmin_volume_ratio = 0.9\n"),
                                       dir / "case.toml");
   const double deg = 3.14159265358979 / 180.0;
-  auto model = makeFvFluidModel(c, {});
+  auto model = makeFvFluidModel(c, dir / "out");
   model->saveState();
   const FluidResult refused = model->advance(0.0, 1e-4, {{"plate", 45.0 * deg, 0.0, 0.0, false}});
   EXPECT_TRUE(contains(refused.rejected, "still beyond the [fluid.remesh] limits") &&
@@ -327,6 +327,8 @@ TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
   model->restoreState();
   const FluidResult taken = model->advance(0.0, 1e-4, {{"plate", 30.01 * deg, 1.0, 0.0, false}});
   EXPECT_TRUE(taken.rejected.empty()) << taken.rejected;
+  model.reset(); // closes its files
+  EXPECT_EQ(dataRows(dir / "out" / "remesh.csv"), 1); // the window's repeat used the mesh made anew, not another
   EXPECT_TRUE(std::isfinite(taken.loads.at(0).momentPressure));
   EXPECT_NE(taken.loads.at(0).momentPressure, 0.0);
 }
