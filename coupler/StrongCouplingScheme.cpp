@@ -84,8 +84,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
   int retreats = 0; // fluid solves of kinematics pulled back after a rejection
   if (!loads.rejected.empty()) {
     // the predicted motion is more than the mesh can take: pull it back toward no motion at all
-    FSI_CHECK(!lastKinematics_.empty(), "coupling: the fluid could not take the kinematics of window ", window,
-              " (t = ", t, " s): ", loads.rejected);
+    if (lastKinematics_.empty()) checkTaken(loads, window, t); // the first window has no start state to go back to
     loads = retreat(step, x, lastKinematics_, std::vector<transport::BodyKinematics>(x), loads, retreats, false);
   }
   Eigen::VectorXd previousMoments = momentsOf(blend(predicted, loads.bodies, 0.0));

@@ -156,7 +156,7 @@ public:
       atStop_[k.body] = k.atStop;
     }
     if (!outputs_) return;
-    if (accepted_ % output_.forcesInterval == 0) outputs_->writeRows(t, *solver_, last_.courant, last_.courantAt);
+    if (accepted_ % output_.forcesInterval == 0) outputs_->writeRows(t, *solver_, last_);
     const bool atInterval = output_.vtkInterval > 0 && accepted_ % output_.vtkInterval == 0;
     if (atInterval) outputs_->writeVtk(t, *solver_);
     else outputs_->writeVtkAtAngles(t, *solver_, windowStart_);
@@ -329,7 +329,7 @@ int runFvStandalone(const common::Config& config, const std::filesystem::path& o
     const auto& rep = fvModel->lastReport();
     if ((i + 1) % 50 == 0 || i + 1 == nSteps || i < 3)
       common::logInfo("fv: step ", i + 1, "/", nSteps, " t = ", t, " s, Courant ", rep.courant, " at (",
-                      rep.courantAt.x(), ", ", rep.courantAt.y(), ", ", rep.courantAt.z(), ")",
+                      fv::pointText(rep.courantAt), ")",
                       ", continuity ", rep.continuityError, ", pressure residual ", rep.pressure.finalResidual, " (", rep.pressure.iterations,
                       " iterations), momentum ", rep.momentum.iterations, " iterations");
   }

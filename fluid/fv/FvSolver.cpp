@@ -441,8 +441,8 @@ MotionQuality FvSolver::movePoints(const std::vector<Vec3>& points, const Remesh
     for (std::size_t b = 0; b < settings_.bodies.size(); ++b)
       angles += common::concat(b ? ", " : "", settings_.bodies[b].name, " ", s_.bodies[b].angle * rad2deg, " deg");
     m.setPoints(old);
-    throw MotionRejected(common::concat("fv: the mesh motion inverts cell ", q.invertedCell, " near (", x.x(), ", ",
-                                        x.y(), ", ", x.z(), ") in step ", s_.steps + 1, " (to t = ", s_.time,
+    throw MotionRejected(common::concat("fv: the mesh motion inverts cell ", q.invertedCell, " near (", pointText(x),
+                                        ") in step ", s_.steps + 1, " (to t = ", s_.time,
                                         " s + dt) with the bodies at ",
                                         angles.empty() ? std::string("the given points") : angles,
                                         "; the rotation is larger than the mesh can follow without remeshing"));
@@ -601,8 +601,6 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   const auto& nei = m.neighbour();
   const auto& w = m.weights();
   const auto& S = m.faceAreas();
-  const auto& xf = m.faceCentres();
-  const auto& xc = m.cellCentres();
   Eigen::VectorXd phi = Eigen::VectorXd::Zero(m.nFaces());
   VectorField uExtrapolated(m.nBoundaryFaces(), 3); // cell value moved along the boundary face
   for (int k = 0; k < 3; ++k) { // one component at a time: its gradient fields only
@@ -615,7 +613,7 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
 #pragma omp parallel for schedule(static)
     for (int f = 0; f < nif; ++f) {
       const int a = own[f], b = nei[f];
-      const Vec3 skew = xf[f] - (w[f] * xc[a] + (1.0 - w[f]) * xc[b]);
+      const Vec3 skew = m.skewVector(f);
       const double uf = w[f] * (u(a, k) + gs.row(a).dot(skew.transpose())) +
                         (1.0 - w[f]) * (u(b, k) + gs.row(b).dot(skew.transpose()));
       phi[f] += uf * S[f][k];
@@ -767,8 +765,8 @@ void FvSolver::endStep(double dt, StepReport& rep) {
   if (!(s_.u.allFinite() && s_.p.allFinite())) {
     const std::string advice =
         rep.courant > 1.0 || !std::isfinite(rep.courant)
-            ? common::concat("the largest Courant number is ", rep.courant, " (cell at ", rep.courantAt.x(), ", ",
-                             rep.courantAt.y(), ", ", rep.courantAt.z(), " m): reduce the time step (dt = ", dt, " s)")
+            ? common::concat("the largest Courant number is ", rep.courant, " (cell at ", pointText(rep.courantAt),
+                             " m): reduce the time step (dt = ", dt, " s)")
             : common::concat("the Courant number is ", rep.courant, ", so the time step is not the cause: check dt = ",
                              dt, " s, density = ", settings_.density, " kg/m^3, viscosity = ", settings_.viscosity,
                              " Pa s and the boundary values against the flow's scales");

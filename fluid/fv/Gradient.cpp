@@ -251,13 +251,11 @@ GradField Gradient::gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const E
   GradField g = GradField::Zero(n, 3);
   const auto& S = m.faceAreas();
   const auto& w = m.weights();
-  const auto& xf = m.faceCentres();
-  const auto& xc = m.cellCentres();
   for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
     double pf = w[f] * cell[a] + (1.0 - w[f]) * cell[b];
     if (correction) {
-      const Vec3 skew = xf[f] - (w[f] * xc[a] + (1.0 - w[f]) * xc[b]);
+      const Vec3 skew = m.skewVector(f);
       pf += (w[f] * correction->row(a) + (1.0 - w[f]) * correction->row(b)).dot(skew.transpose());
     }
     g.row(a) += pf * S[f].transpose();

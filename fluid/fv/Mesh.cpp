@@ -11,6 +11,8 @@
 
 namespace fsi::fluid::fv {
 
+std::string pointText(const Vec3& x) { return common::concat(x.x(), ", ", x.y(), ", ", x.z()); }
+
 namespace {
 
 using FaceKey = std::array<int, 4>;
@@ -133,7 +135,7 @@ Mesh::Mesh(std::vector<Vec3> points, std::vector<CellShape> shapes, IndexLists c
     for (int v : cellNodes_[c]) centre += points_[v];
     centre /= static_cast<double>(cellNodes_[c].size());
     FSI_CHECK(vol > 0.0, "mesh: inverted or degenerate cell ", c, " (signed volume ", vol, " m^3) near (",
-              centre.x(), ", ", centre.y(), ", ", centre.z(), ")");
+              pointText(centre), ")");
   }
   buildTopology(boundaryFaces, boundaryPatch, patchNames);
   // Renumber the cells by reverse Cuthill-McKee: neighbouring cells get close indices, so the
@@ -296,8 +298,7 @@ void Mesh::buildTopology(const IndexLists& boundaryFaces, const std::vector<int>
     for (std::size_t i = 0; i < count; ++i) c += points_[nodes[i]];
     c /= static_cast<double>(count);
     FSI_CHECK(false, "mesh: ", unassigned.size(),
-              " boundary faces belong to no physical surface group (patch); first near (", c.x(), ", ", c.y(), ", ",
-              c.z(), ")");
+              " boundary faces belong to no physical surface group (patch); first near (", pointText(c), ")");
   }
 
   nInternal_ = static_cast<int>(internal.size());

@@ -18,6 +18,9 @@ namespace fsi::fluid::fv {
 /// Three-component real vector [unit of the quantity].
 using Vec3 = Eigen::Vector3d;
 
+/// "x, y, z" of a point or vector, as messages and logs write it.
+std::string pointText(const Vec3& x);
+
 /// Shape of a linear 3-D cell as read from the mesh file.
 enum class CellShape : std::uint8_t { Tetrahedron, Hexahedron, Prism, Pyramid };
 
@@ -127,6 +130,11 @@ public:
   /// First cell (lowest index) with a non-positive volume or a non-positive tetrahedron between
   /// its centre and a triangle of a face, or -1 if there is none.
   int findInvertedCell() const;
+  /// Internal face f's centre minus the point between its two cell centres that its weight
+  /// interpolates to (the vector a skewness correction moves a face value along) [m].
+  Vec3 skewVector(int f) const {
+    return faceCentres_[f] - (weights_[f] * cellCentres_[owner_[f]] + (1.0 - weights_[f]) * cellCentres_[neighbour_[f]]);
+  }
 
 private:
   std::vector<int> reverseCuthillMcKee() const; // new-to-old cell order

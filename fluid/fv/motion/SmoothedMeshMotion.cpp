@@ -70,8 +70,8 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
       const Vec3 nf = mesh.faceAreas()[f].normalized();
       for (int v : mesh.faceNodes()[f]) {
         if (pm.constraint == NodeConstraint::Body) {
-          FSI_CHECK(bodyOf_[v] < 0 || bodyOf_[v] == pm.body, "mesh motion: node ", v, " at (", reference_[v].x(), ", ",
-                    reference_[v].y(), ", ", reference_[v].z(), ") belongs to bodies '", bodies_[bodyOf_[v]].name,
+          FSI_CHECK(bodyOf_[v] < 0 || bodyOf_[v] == pm.body, "mesh motion: node ", v, " at (", pointText(reference_[v]),
+                    ") belongs to bodies '", bodies_[bodyOf_[v]].name,
                     "' and '", bodies_[pm.body].name, "'; bodies must not touch");
           bodyOf_[v] = pm.body;
         } else if (pm.constraint == NodeConstraint::Fixed) {
@@ -95,9 +95,7 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
       if (bodyOf_[v] >= 0) {
         const BodySpec& b = bodies_[bodyOf_[v]];
         FSI_CHECK(b.axis.direction.cross(nv).norm() < 1e-6, "[fluid.bodies.", b.name, "] axis_direction (",
-                  b.axis.direction.x(), ", ", b.axis.direction.y(), ", ", b.axis.direction.z(),
-                  ") is not normal to the plane of patch '", mesh.patches()[pi].name, "' (normal ", nv.x(), ", ", nv.y(),
-                  ", ", nv.z(), ") that the body's nodes lie in: turning about it would take the body out of that plane");
+                  pointText(b.axis.direction), ") is not normal to the plane of patch '", mesh.patches()[pi].name, "' (normal ", pointText(nv), ") that the body's nodes lie in: turning about it would take the body out of that plane");
         continue;
       }
       for (const Vec3& e : basis) nv -= nv.dot(e) * e;

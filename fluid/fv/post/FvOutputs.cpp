@@ -58,7 +58,7 @@ FvOutputs::FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& s
 
 FvOutputs::~FvOutputs() = default;
 
-void FvOutputs::writeRows(double t, const FvSolver& solver, double courant, const Vec3& courantAt) {
+void FvOutputs::writeRows(double t, const FvSolver& solver, const StepReport& last) {
   std::vector<double> row{t};
   auto push = [&](const Vec3& v) { row.insert(row.end(), {v.x(), v.y(), v.z()}); };
   for (const auto& p : forcePatches_) {
@@ -91,7 +91,7 @@ void FvOutputs::writeRows(double t, const FvSolver& solver, double courant, cons
     frow.push_back(patchFlowRate(solver, mesh.patches()[p].name));
     frow.push_back(patchMeanPressure(solver, mesh.patches()[p].name));
   }
-  frow.insert(frow.end(), {courant, courantAt.x(), courantAt.y(), courantAt.z()});
+  frow.insert(frow.end(), {last.courant, last.courantAt.x(), last.courantAt.y(), last.courantAt.z()});
   flow_->row(frow);
   if (differences_) {
     std::vector<double> drow{t};

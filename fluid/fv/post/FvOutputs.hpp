@@ -16,6 +16,7 @@
 namespace fsi::fluid::fv {
 
 class FvSolver;
+struct StepReport;
 class VtkWriter;
 struct RemeshRecord;
 
@@ -27,8 +28,8 @@ public:
   FvOutputs(const std::filesystem::path& dir, const FvOutputSettings& settings, const FvSolver& solver);
   ~FvOutputs();
   /// Writes a row of forces.csv, probes.csv, flow.csv and pressure_difference.csv at time t [s];
-  /// the largest Courant number of the last step, `courant`, and the centre of its cell, `courantAt` [m].
-  void writeRows(double t, const FvSolver& solver, double courant, const Vec3& courantAt);
+  /// `last`: the report of the last step (its largest Courant number and that cell's centre).
+  void writeRows(double t, const FvSolver& solver, const StepReport& last);
   /// Writes a VTK snapshot at time t [s].
   void writeVtk(double t, const FvSolver& solver);
   /// Writes a VTK snapshot at time t [s] when a body passed one of `[fluid.output] vtk_angles_deg`

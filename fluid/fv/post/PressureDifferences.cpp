@@ -29,7 +29,7 @@ PressureDifferences::PressureDifferences(std::vector<PressureDifferenceSpec> spe
     FSI_CHECK(s.nOuter > 0 && s.nInner > 0, where, ": the patch '",
               solver.settings().bodies[bodyIndex(solver, spec.body)].patch, "' has ", s.nOuter,
               " faces on the outer side and ", s.nInner, " on the inner side within radius ", spec.radius,
-              " m of the point (", spec.point.x(), ", ", spec.point.y(), ", ", spec.point.z(),
+              " m of the point (", pointText(spec.point),
               "); accepted: a point on the body's surface with faces of both sides within the radius ",
               "(outer_normal: the outer surface's normal, pointing into the fluid)");
   }

@@ -67,7 +67,7 @@ void Probes::locate(const FvSolver& solver) {
   for (std::size_t i = 0; i < specs_.size(); ++i) {
     const int c = findContainingCell(solver.mesh(), specs_[i].point, cells_[i]);
     const Vec3& x = specs_[i].point;
-    FSI_CHECK(c >= 0, "[fluid.probes.", specs_[i].name, "] point = [", x.x(), ", ", x.y(), ", ", x.z(),
+    FSI_CHECK(c >= 0, "[fluid.probes.", specs_[i].name, "] point = [", pointText(x),
               "] lies outside the mesh");
     cells_[i] = c;
   }

@@ -25,7 +25,7 @@ std::string describe(const std::vector<BodySpec>& bodies, const std::vector<doub
 std::string describe(const MotionQuality& q) {
   const Vec3& x = q.worstAt;
   return common::concat(q.invertedCell >= 0 ? "an inverted cell, " : "", "min V/V0 ", q.minVolumeRatio, " (near (",
-                        x.x(), ", ", x.y(), ", ", x.z(), "))"
+                        pointText(x), "))"
                         ", max non-orthogonality ", q.maxNonOrthogonality, " deg, max skewness ", q.maxSkewness);
 }
 } // namespace
