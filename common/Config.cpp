@@ -577,11 +577,18 @@ bool ignored(const std::string& key, const std::vector<std::string>& prefixes) {
 
 std::optional<std::string> Config::differenceFrom(const std::string& otherResolved,
                                                   const std::vector<std::string>& ignore) const {
+  auto all = differencesFrom(otherResolved, ignore);
+  if (all.empty()) return std::nullopt;
+  return std::move(all.front());
+}
+
+std::vector<std::string> Config::differencesFrom(const std::string& otherResolved,
+                                                 const std::vector<std::string>& ignore) const {
   toml::table other;
   try {
     other = toml::parse(otherResolved);
   } catch (const toml::parse_error& e) {
-    return concat("the recorded configuration does not parse: ", e.description());
+    return {concat("the recorded configuration does not parse: ", e.description())};
   }
   std::map<std::string, std::string> mine, theirs;
   flatten(impl_->resolved, "", mine);
@@ -590,16 +597,17 @@ std::optional<std::string> Config::differenceFrom(const std::string& otherResolv
     const std::string parent = parentOf(key);
     return (parent.empty() ? "" : "[" + parent + "] ") + leafOf(key);
   };
+  std::vector<std::string> found;
   for (const auto& [key, value] : mine) {
     if (ignored(key, ignore)) continue;
     const auto it = theirs.find(key);
-    if (it == theirs.end()) return concat(section(key), " = ", value, " now, not set in the recorded configuration");
-    if (it->second != value) return concat(section(key), " = ", value, " now, ", it->second, " recorded");
+    if (it == theirs.end()) found.push_back(concat(section(key), " = ", value, " now, not set in the recorded configuration"));
+    else if (it->second != value) found.push_back(concat(section(key), " = ", value, " now, ", it->second, " recorded"));
   }
   for (const auto& [key, value] : theirs)
     if (!ignored(key, ignore) && !mine.count(key))
-      return concat(section(key), " = ", value, " recorded, not set now");
-  return std::nullopt;
+      found.push_back(concat(section(key), " = ", value, " recorded, not set now"));
+  return found;
 }
 
 std::string Config::resolvedToml() const {

@@ -90,6 +90,9 @@ public:
   /// "[coupling] w = 0.02 now, 0.01 recorded", or nothing when they agree.
   std::optional<std::string> differenceFrom(const std::string& otherResolved,
                                             const std::vector<std::string>& ignore) const;
+  /// Every difference differenceFrom() would find, in key order (empty when they agree).
+  std::vector<std::string> differencesFrom(const std::string& otherResolved,
+                                           const std::vector<std::string>& ignore) const;
 
   /// Prefix for messages about `key`: "<file>: [section] key".
   std::string where(const std::string& key) const;

@@ -4,6 +4,7 @@
 #include "fluid/LumpedFluidModel.hpp"
 #include "fluid/PrescribedFluidModel.hpp"
 #include "fluid/fv/FvFluidModel.hpp"
+#include "fluid/fv/FvSettings.hpp"
 
 namespace fsi::fluid {
 
@@ -44,5 +45,7 @@ std::vector<std::string> checkFluidCase(const common::Config& config) {
   if (model == "fv") return checkFvCase(config);
   return makeFluidModel(config, {})->bodyNames(); // the 0-D models are built at once
 }
+
+std::vector<std::string> numericsKeys() { return fv::numericsKeys(); }
 
 } // namespace fsi::fluid

@@ -72,4 +72,7 @@ std::unique_ptr<FluidModel> makeFluidModel(const common::Config& config, const s
 /// (empty: any body it is given).
 std::vector<std::string> checkFluidCase(const common::Config& config);
 
+/// `[fluid]` keys of how the models solve, not of what they solve (a resumed run may change them).
+std::vector<std::string> numericsKeys();
+
 } // namespace fsi::fluid

@@ -275,12 +275,22 @@ common::FoundCheckpoint checkpointToResume(const common::Config& config, const c
   FSI_CHECK(std::filesystem::exists(recordedCase), folder.string(),
             ": the checkpoint does not record its case (case.resolved.toml); it cannot be checked against ",
             config.file().string());
-  std::vector<std::string> ignore = common::physicsNeutralKeys();
-  for (const auto& [key, path] : config.inputFiles()) ignore.push_back(key); // compared by content below
-  const auto difference = config.differenceFrom(common::readWholeFile(recordedCase, 1 << 24), ignore);
+  std::vector<std::string> neutral = common::physicsNeutralKeys();
+  for (const auto& [key, path] : config.inputFiles()) neutral.push_back(key); // compared by content below
+  std::vector<std::string> ignore = neutral;
+  std::string numerics;
+  for (const auto& key : fluid::numericsKeys()) {
+    ignore.push_back(key);
+    numerics += (numerics.empty() ? "" : ", ") + key;
+  }
+  const std::string recorded = common::readWholeFile(recordedCase, 1 << 24);
+  const auto difference = config.differenceFrom(recorded, ignore);
   FSI_CHECK(!difference, "cannot resume from ", folder.string(), ": the case ", config.file().string(),
             " is not the checkpointed run's: ", *difference,
-            " (a resumed run may change only [time] end, [output], [checkpoint], [watchdog] and [fluid.output])");
+            " (a resumed run may change only [time] end, [output], [checkpoint], [watchdog], [fluid.output]"
+            " and the fluid's numerics: ", numerics, ")");
+  for (const auto& changed : config.differencesFrom(recorded, neutral))
+    common::logWarning("resuming with changed numerics: ", changed, " (the results differ from the checkpointed run's)");
   const auto recordedInputs = folder / "case.inputs.toml";
   if (std::filesystem::exists(recordedInputs)) {
     const auto changed = common::inputsDifference(config, common::readWholeFile(recordedInputs, 1 << 24));

@@ -105,6 +105,10 @@ struct FvOutputSettings {
 /// Throws fsi::Error naming the key on any invalid or missing value.
 void readFvSettings(const common::Config& config, FvSettings& settings, FvOutputSettings& output);
 
+/// The `[fluid]` keys of how model "fv" solves, not of what it solves: schemes, correctors,
+/// tolerances, linear solvers and the remesh limits. A resumed run may change them.
+std::vector<std::string> numericsKeys();
+
 /// Checks the settings against a mesh: every mesh patch has a condition, every condition and
 /// body names an existing patch, a body's patch is a wall of its own, empty patches are planar
 /// slabs. Throws fsi::Error otherwise.

@@ -155,6 +155,15 @@ TEST(Config, DifferenceFromARecordedConfiguration) {
                      .differenceFrom(recorded, {"time.end"});
   ASSERT_TRUE(e.has_value());
   EXPECT_NE(e->find("[time] dt"), std::string::npos) << *e;
+  // every difference, in key order; the first is differenceFrom's
+  const auto all = read("[time]\ndt = 2e-5\nend = 0.07\n[coupling]\nw = 0.02\n[fluid]\nwaveform = \"dp.csv\"\n"
+                        "point = [0.1, 0.2, 0.4]\n")
+                       .differencesFrom(recorded, {});
+  ASSERT_EQ(all.size(), 3u);
+  EXPECT_EQ(all[0], "[coupling] w = 0.02 now, 0.01 recorded");
+  EXPECT_NE(all[1].find("[fluid] point = [0.1, 0.2, 0.4] now, [0.1, 0.2, 0.3] recorded"), std::string::npos) << all[1];
+  EXPECT_NE(all[2].find("[time] end = 0.07 now, 0.06 recorded"), std::string::npos) << all[2];
+  EXPECT_TRUE(a.differencesFrom(recorded, {}).empty());
   EXPECT_EQ(a.inputFiles().at("fluid.waveform"), (dir / "dp.csv").lexically_normal());
   std::filesystem::remove_all(dir);
 }

@@ -45,5 +45,21 @@ for scheme in strong; do
     || fail "$scheme: the resumed history differs"
   cmp -s "$ref/events.csv" "$out/events.csv" || fail "$scheme: events.csv differs after the resume"
   pass "$scheme: remesh at window $remesh_window, fsi-fluid killed at ~$killed, resumed from window $from: history.csv ($total rows) and events.csv bit for bit"
+  # Extended with changed numerics: accepted, each change logged; a changed viscosity is refused.
+  longer=(--set time.end=$($PY -c "print($end + 0.002)") --set coupling.scheme=$scheme --set checkpoint.interval=$interval)
+  set +e
+  run "$work/case" "${longer[@]}" --set fluid.viscosity=4e-3 --resume "$out" > "$work/$scheme-visc.txt" 2>&1
+  code=$?
+  set -e
+  [ "$code" -eq 2 ] && grep -qF "[fluid] viscosity = 0.004 now, 0.0037 recorded (a resumed run may change only" "$work/$scheme-visc.txt" \
+    && grep -qF "fluid.non_orthogonal_limit" "$work/$scheme-visc.txt" || { cat "$work/$scheme-visc.txt"; fail "$scheme: a changed viscosity was not refused"; }
+  run "$work/case" "${longer[@]}" --set fluid.non_orthogonal_limit=0.5 --set fluid.pressure_tolerance=1e-9 \
+    --resume "$out" > "$work/$scheme-numerics.txt" 2>&1 || { tail -20 "$work/$scheme-numerics.txt"; fail "$scheme: resume with changed numerics"; }
+  for change in "[fluid] non_orthogonal_limit = 0.5 now, 1.0 recorded" "[fluid] pressure_tolerance = 1e-09 now, 1e-08 recorded"; do
+    grep -qF "resuming with changed numerics: $change" "$work/$scheme-numerics.txt" || { cat "$work/$scheme-numerics.txt"; fail "$scheme: '$change' not logged"; }
+  done
+  longer_rows=$(rows "$out/history.csv")
+  [ "$longer_rows" -eq $((total + 20)) ] || fail "$scheme: $longer_rows rows after the extension, expected $((total + 20))"
+  pass "$scheme: extended by 20 windows with changed non_orthogonal_limit and pressure_tolerance (both logged); a changed viscosity refused"
 done
 echo "$checks passed, 0 failed"
