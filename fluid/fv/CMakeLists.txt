@@ -12,6 +12,7 @@ add_library(fsi_fv STATIC
   LinearSolver.cpp
   Mesh.cpp
   MeshInput.cpp
+  SliverPeeling.cpp
   MeshLoader.cpp
   PointSearch.cpp
   VtkWriter.cpp

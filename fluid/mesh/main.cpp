@@ -11,6 +11,7 @@
 #include "common/Error.hpp"
 #include "fluid/fv/GmshReader.hpp"
 #include "fluid/fv/MeshInput.hpp"
+#include "fluid/fv/SliverPeeling.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -109,7 +110,12 @@ int main(int argc, char** argv) {
         std::printf("patch %s\n", name.c_str());
       return 0;
     }
-    const fsi::fluid::fv::MeshInput input = fsi::fluid::fv::readGmshInput(files[0], parameters);
+    fsi::fluid::fv::MeshInput input = fsi::fluid::fv::readGmshInput(files[0], parameters);
+    const auto peeled = fsi::fluid::fv::peelBoundarySlivers(input);
+    if (peeled.cells > 0)
+      std::printf("%s: %d tetrahedra lying flat on the boundary removed (%.4g m^3; the first at %.6g %.6g %.6g m)\n",
+                  files[0].c_str(), peeled.cells, peeled.volume, peeled.firstAt.x(), peeled.firstAt.y(),
+                  peeled.firstAt.z());
     fsi::fluid::fv::writeMeshInput(input, files[1]);
     if (check) printQuality(input, files[0]);
   } catch (const std::exception& e) {

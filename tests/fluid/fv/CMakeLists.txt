@@ -23,6 +23,7 @@ add_executable(test_fluid_fv
   WindkesselTest.cpp
   WomersleyTest.cpp
   ValveMeshTest.cpp
+  SliverPeelingTest.cpp
 )
 target_include_directories(test_fluid_fv PRIVATE ${GMSH_INCLUDE_DIR})
 # the DFG test meshes the case folder's geometry script
