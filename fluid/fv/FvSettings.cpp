@@ -53,6 +53,16 @@ PatchSpec readPatch(const Config& c, const std::string& base) {
     bc.type = PatchType::Wall;
     bc.wallVelocity = vec3(c, base + ".velocity", Vec3::Zero());
     bc.meshSlideWithin = c.real(base + ".mesh_slides_within", 0.0, Range::closed(0.0, 1e3), "m");
+    const bool point = c.has(base + ".mesh_slide_axis_point"), along = c.has(base + ".mesh_slide_axis_direction");
+    if (point || along) {
+      FSI_CHECK(point && along, c.where(base + (point ? ".mesh_slide_axis_point" : ".mesh_slide_axis_direction")),
+                ": give both mesh_slide_axis_point and mesh_slide_axis_direction (the axis the wall is a surface of "
+                "revolution about)");
+      FSI_CHECK(bc.meshSlideWithin > 0.0, c.where(base + ".mesh_slide_axis_point"),
+                ": the wall's nodes slide only with mesh_slides_within > 0");
+      bc.meshSlideAxis = std::pair{vec3(c, base + ".mesh_slide_axis_point", std::nullopt),
+                                   direction(c, base + ".mesh_slide_axis_direction", std::nullopt)};
+    }
   } else if (type == "velocity_inlet") {
     bc.type = PatchType::VelocityInlet;
     const std::string profile = c.text(base + ".profile", "uniform", {"uniform", "parabolic", "parabolic_channel", "parabolic_duct"});

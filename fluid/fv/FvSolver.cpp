@@ -126,8 +126,11 @@ void FvSolver::setUpMesh(std::shared_ptr<const MeshMotion> motion, bool pressure
   if (!motion_ && settings_.motion.method != "none") {
     std::vector<PatchMotion> patchMotion(m.patches().size());
     for (std::size_t pi = 0; pi < m.patches().size(); ++pi)
-      if (conditions_[pi]->nodesSlideWithin() > 0.0)
+      if (conditions_[pi]->nodesSlideWithin() > 0.0) {
         patchMotion[pi] = {NodeConstraint::Slide, -1, conditions_[pi]->nodesSlideWithin()};
+        const auto& axis = settings_.patches.at(conditionPatches_[pi]).meshSlideAxis;
+        if (axis) patchMotion[pi].revolution = HingeAxis{axis->first, axis->second};
+      }
     for (std::size_t b = 0; b < settings_.bodies.size(); ++b)
       patchMotion[static_cast<std::size_t>(patchIndex(settings_.bodies[b].patch))] = {NodeConstraint::Body,
                                                                                        static_cast<int>(b)};

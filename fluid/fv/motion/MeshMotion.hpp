@@ -8,6 +8,7 @@
 
 #include <limits>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,9 @@ struct PatchMotion {
   int body = -1;                                     ///< index of the body (NodeConstraint::Body)
   /// NodeConstraint::Slide: only nodes closer than this to a body node slide, the others stay [m]
   double slideWithin = std::numeric_limits<double>::infinity();
+  /// NodeConstraint::Slide with slideWithin: the wall is a surface of revolution about this axis;
+  /// its nodes turn about it by the azimuthal part of their displacement
+  std::optional<HingeAxis> revolution;
 };
 
 /// Mesh-motion method (the mesh-motion solver of OpenFOAM's fvMeshMover).

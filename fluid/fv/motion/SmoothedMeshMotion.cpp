@@ -18,6 +18,9 @@ namespace {
 
 /// Two face normals whose cross product is smaller than this belong to one plane.
 constexpr double kSameNormal = 1e-6;
+/// A face of a surface of revolution at a node: the sine of its normal's angle to the node's
+/// meridian plane is below this (the facets of a curved wall lean by about their size over the radius).
+constexpr double kRevolutionTilt = 0.25;
 
 /// The nodes of the bodies' patches (each once); fsi::Error if there are none.
 std::vector<Vec3> bodyPoints(const Mesh& mesh, const std::vector<PatchMotion>& patches) {
@@ -85,6 +88,7 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
     }
   }
   wallReach_.assign(static_cast<std::size_t>(n), 0.0);
+  revolutionOf_.assign(static_cast<std::size_t>(n), -1);
   if (nearOnly) addSlidingWalls(mesh, patches, bodyNodes, planes);
   slideStart_.assign(static_cast<std::size_t>(n) + 1, 0);
   for (int v = 0; v < n; ++v) {
@@ -117,23 +121,56 @@ void SmoothedMeshMotion::classifyNodes(const Mesh& mesh, const std::vector<Patch
 void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches,
                                          const PointSearch& bodyNodes,
                                          std::vector<std::vector<std::pair<int, Vec3>>>& planes) {
+  const int n = static_cast<int>(reference_.size());
+  std::vector<char> twoAxes(static_cast<std::size_t>(n), 0);
   for (std::size_t pi = 0; pi < mesh.patches().size(); ++pi) {
     const PatchMotion& pm = patches[pi];
     if (pm.constraint != NodeConstraint::Slide || pm.slideWithin == std::numeric_limits<double>::infinity()) continue;
+    const int axis = pm.revolution ? static_cast<int>(revolutionAxes_.size()) : -1;
+    if (pm.revolution) revolutionAxes_.push_back(*pm.revolution);
     for (int f = mesh.patches()[pi].start; f < mesh.patches()[pi].end(); ++f) {
       const Vec3 nf = mesh.faceAreas()[f].normalized();
       for (int v : mesh.faceNodes()[f]) {
         if (bodyOf_[v] >= 0) continue;
-        if (bodyNodes.nearest(reference_[v]).second < pm.slideWithin * pm.slideWithin) {
-          addPlane(planes[v], static_cast<int>(pi), nf);
-          double& reach = wallReach_[v];
-          reach = reach > 0.0 ? std::min(reach, pm.slideWithin) : pm.slideWithin;
-        } else {
+        if (bodyNodes.nearest(reference_[v]).second >= pm.slideWithin * pm.slideWithin) {
           fixed_[v] = 1;
+          continue;
         }
+        double& reach = wallReach_[v];
+        reach = reach > 0.0 ? std::min(reach, pm.slideWithin) : pm.slideWithin;
+        if (axis < 0) {
+          addPlane(planes[v], static_cast<int>(pi), nf);
+          continue;
+        }
+        const HingeAxis& ax = revolutionAxes_[static_cast<std::size_t>(axis)];
+        const Vec3 rel = reference_[v] - ax.point;
+        const Vec3 radial = rel - rel.dot(ax.direction) * ax.direction;
+        if (radial.norm() < 1e-9) { // on the axis: it stays
+          fixed_[v] = 1;
+          continue;
+        }
+        const Vec3 azimuthal = ax.direction.cross(radial.normalized());
+        FSI_CHECK(std::abs(nf.dot(azimuthal)) < kRevolutionTilt, "[fluid.patches.", mesh.patches()[pi].name,
+                  "] mesh_slide_axis: the wall is not a surface of revolution about the axis through (",
+                  pointText(ax.point), ") along (", pointText(ax.direction), "): its face at (",
+                  pointText(mesh.faceCentres()[f]), ") has the normal (", pointText(nf), ")");
+        twoAxes[v] = twoAxes[v] || (revolutionOf_[v] >= 0 && revolutionOf_[v] != axis);
+        revolutionOf_[v] = axis;
       }
     }
   }
+  // a node of a surface of revolution that also lies in a sliding plane or on another such surface stays
+  for (int v = 0; v < n; ++v)
+    if (revolutionOf_[v] >= 0 && (twoAxes[v] || !planes[v].empty())) fixed_[v] = 1;
+}
+
+Vec3 SmoothedMeshMotion::revolutionPoint(int v, const Vec3& d) const {
+  const HingeAxis& ax = revolutionAxes_[static_cast<std::size_t>(revolutionOf_[v])];
+  const Vec3 rel = reference_[v] - ax.point;
+  const Vec3 radial = rel - rel.dot(ax.direction) * ax.direction;
+  const double r = radial.norm();
+  const Vec3 azimuthal = ax.direction.cross(radial / r);
+  return ax.point + ax.rotation(d.dot(azimuthal) / r) * rel;
 }
 
 void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec, const PointSearch& bodyNodes) {
@@ -290,8 +327,11 @@ std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) 
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(correction_->size(), 3);
     for (const auto& [row, w, weight] : wallCoupling_) {
       Vec3 dropped = Vec3::Zero();
-      for (int k = slideStart_[w]; k < slideStart_[w + 1]; ++k)
-        if (slideIsWall_[k]) dropped -= d[w].dot(slideNormals_[k]) * slideNormals_[k];
+      if (revolutionOf_[w] >= 0)
+        dropped = revolutionPoint(w, d[w]) - reference_[w] - d[w];
+      else
+        for (int k = slideStart_[w]; k < slideStart_[w + 1]; ++k)
+          if (slideIsWall_[k]) dropped -= d[w].dot(slideNormals_[k]) * slideNormals_[k];
       rhs.row(row) += weight * dropped.transpose();
     }
     const Eigen::MatrixXd c = correction_->solve(rhs);
@@ -305,6 +345,10 @@ std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) 
     if (bodyOf_[v] >= 0) {
       const HingeAxis& ax = bodies_[bodyOf_[v]].axis;
       out[v] = ax.point + rot[bodyOf_[v]] * (x - ax.point);
+      continue;
+    }
+    if (!fixed_[v] && revolutionOf_[v] >= 0) {
+      out[v] = revolutionPoint(v, d[v]);
       continue;
     }
     Vec3 dv = d[v];

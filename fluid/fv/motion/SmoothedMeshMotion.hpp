@@ -28,7 +28,10 @@ class PointSearch;
 /// the bodies / L; fixed from t = 1), and drop the displacement normal to the wall; the other free
 /// nodes then add the harmonic extension (same weights, zero on bodies and fixed nodes) of what the
 /// wall nodes dropped, so that the cells between a body and the wall share the body's motion
-/// toward the wall rather than the wall's first layer taking it all.
+/// toward the wall rather than the wall's first layer taking it all. On a wall that is a surface of
+/// revolution (PatchMotion::revolution) the nodes instead turn about its axis by their
+/// displacement's azimuthal part, so they stay on the surface exactly; what they drop is extended
+/// as above.
 /// Setting up costs one solve per body (three for "displacement"); each motion is a pass over the
 /// nodes, plus with sliding walls one solve with three right-hand sides on a factor kept.
 class SmoothedMeshMotion final : public MeshMotion {
@@ -44,8 +47,8 @@ public:
 
 private:
   void classifyNodes(const Mesh& mesh, const std::vector<PatchMotion>& patches, const PointSearch& bodyNodes);
-  /// Adds the planes of the sliding walls' nodes closer than their slide distance to a body, and
-  /// fixes the other nodes of those walls.
+  /// Adds the planes of the sliding walls' nodes closer than their slide distance to a body (or,
+  /// on a surface of revolution, its axis), and fixes the other nodes of those walls.
   void addSlidingWalls(const Mesh& mesh, const std::vector<PatchMotion>& patches, const PointSearch& bodyNodes,
                        std::vector<std::vector<std::pair<int, Vec3>>>& planes);
   /// Solves the smoothing problem for the Dirichlet values `values(body, node, column)` given
@@ -53,6 +56,9 @@ private:
   void solveBlend(const Mesh& mesh, const MotionSpec& spec, const PointSearch& bodyNodes);
   /// Sets up the correction of the sliding walls (edges with their weights).
   void setUpWallCorrection(const std::vector<std::pair<int, int>>& edges, const std::vector<double>& weight);
+  /// Where node v of a surface of revolution goes for the displacement d: turned about the axis by
+  /// d's azimuthal part over its radius (it stays on the surface exactly).
+  Vec3 revolutionPoint(int v, const Vec3& d) const;
   /// Displacement of node v for the rotations `rot` and turns `turn`, before the wall correction.
   Vec3 blendedDisplacement(int v, const std::vector<Eigen::Matrix3d>& rot, const std::vector<double>& turn) const;
 
@@ -65,6 +71,8 @@ private:
   std::vector<Vec3> slideNormals_; ///< orthonormal normals of the planes a node slides in
   std::vector<char> slideIsWall_;  ///< per normal in slideNormals_: of a sliding wall
   std::vector<double> wallReach_;  ///< per node on a sliding wall: its slide distance [m] (0: not such a node)
+  std::vector<HingeAxis> revolutionAxes_; ///< axes of the sliding walls that are surfaces of revolution
+  std::vector<int> revolutionOf_;  ///< per node: its axis in revolutionAxes_, or -1
   std::vector<std::vector<double>> shares_;                 ///< blend "rotation": per body
   std::vector<std::array<std::vector<double>, 3>> offsets_; ///< blend "displacement": per body
   std::vector<int> correctionUnknown_;          ///< per node: its row in the wall correction, or -1

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 
 namespace fsi::fluid::fv {
 
@@ -52,6 +53,9 @@ struct PatchSpec {
   bool totalPressure = false;                       ///< pressure patch: the pressure is the total pressure where the flow enters
   std::optional<WindkesselSpec> windkessel;         ///< pressure outlet: its pressure from a Windkessel (replaces pressure)
   double meshSlideWithin = 0.0;                     ///< wall: on a moving mesh its nodes this close to a body [m] slide along its planar parts
+  /// wall with meshSlideWithin: a surface of revolution about the axis (point [m], unit direction)
+  /// along which its nodes slide instead
+  std::optional<std::pair<Vec3, Vec3>> meshSlideAxis;
 
   /// True when pressure is imposed (pressure inlet/outlet).
   bool fixesPressure() const { return type == PatchType::PressureInlet || type == PatchType::PressureOutlet; }

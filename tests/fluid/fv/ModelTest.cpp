@@ -223,6 +223,15 @@ TEST(FvModel, BadMotionInputIsRefused) {
       errorWith("[fluid.patches.plate]\ntype = \"wall\"\n", "[fluid.patches.plate]\ntype = \"wall\"\nmesh_slides_within = 1e-3\n");
   EXPECT_TRUE(contains(bodySlides, "[fluid.patches.plate] mesh_slides_within")) << bodySlides;
   EXPECT_TRUE(contains(bodySlides, "turn with the body")) << bodySlides;
+  // a surface-of-revolution axis given by half, or without sliding nodes
+  const std::string halfAxis =
+      errorWith("[fluid.patches.plate]\ntype = \"wall\"\n", "[fluid.patches.plate]\ntype = \"wall\"\nmesh_slide_axis_point = [0.0, 0.0, 0.0]\n");
+  EXPECT_TRUE(contains(halfAxis, "give both mesh_slide_axis_point and mesh_slide_axis_direction")) << halfAxis;
+  const std::string axisOnly = errorWith("[fluid.patches.plate]\ntype = \"wall\"\n",
+                                         "[fluid.patches.plate]\ntype = \"wall\"\nmesh_slide_axis_point = [0.0, 0.0, 0.0]\n"
+                                         "mesh_slide_axis_direction = [1.0, 0.0, 0.0]\n");
+  EXPECT_TRUE(contains(axisOnly, "mesh_slide_axis_point: the wall's nodes slide only with mesh_slides_within > 0"))
+      << axisOnly;
   // the mesh's angle missing while the mesh moves
   const std::string noAngle = errorWith("mesh_angle_deg = 30.0\n", "");
   EXPECT_TRUE(contains(noAngle, "mesh_angle_deg")) << noAngle;

@@ -7,6 +7,8 @@
 
 #include "fluid/fv/Mesh.hpp"
 #include "fluid/fv/MeshInput.hpp"
+#include "fluid/fv/motion/MeshMotion.hpp"
+#include "common/Error.hpp"
 
 #include <gtest/gtest.h>
 
@@ -256,5 +258,87 @@ TEST(FvValveMesh, Bileaflet3DAtStopsAndBetween) {
         EXPECT_GT(nodeDistance(m, "leaflet_left", "leaflet_right"), 0.5e-3);
       }
     }
+  }
+}
+
+namespace {
+
+struct MovedQuality {
+  double minVolumeRatio = 1e300, maxNonOrthogonality = 0.0;
+  bool inverted = false;
+};
+
+MovedQuality movedQuality(const Mesh& reference, const std::vector<Vec3>& points) {
+  Mesh m = reference;
+  m.setPoints(points);
+  MovedQuality q;
+  q.inverted = m.findInvertedCell() >= 0;
+  for (int c = 0; c < m.nCells(); ++c)
+    q.minVolumeRatio = std::min(q.minVolumeRatio, m.cellVolumes()[c] / reference.cellVolumes()[c]);
+  q.maxNonOrthogonality = m.quality().maxNonOrthogonality;
+  return q;
+}
+
+} // namespace
+
+// The housing's nodes near the leaflets slide on it (mesh_slides_within 3 mm about the valve's
+// axis): every wall node keeps its distance to the axis to round-off, those 3 mm or more from the
+// leaflets stay, the near ones move, and the cells are no worse than with the walls held
+// (measured, leaflets 40 -> 43 / 46 deg: min V/V0 0.678 / 0.298 against 0.667 / 0.248 held).
+TEST(FvValveMesh, HousingNodesSlideOnTheHousing) {
+  double seconds = 0.0;
+  const Mesh m = meshCase("sjm27_3d/valve3d.geo", {"mesh_level=0", "angle_left_deg=40", "angle_right_deg=40"},
+                          "sjm27_3d_slide", seconds);
+  std::vector<BodySpec> bodies(2);
+  bodies[0] = {"left", "leaflet_left", {Vec3(0, -2e-3, 0), Vec3::UnitZ()}, 40.0 * degree};
+  bodies[1] = {"right", "leaflet_right", {Vec3(0, 2e-3, 0), -Vec3::UnitZ()}, 40.0 * degree};
+  const double within = 3e-3;
+  std::vector<PatchMotion> held(m.patches().size());
+  held[m.findPatch("leaflet_left")] = {NodeConstraint::Body, 0};
+  held[m.findPatch("leaflet_right")] = {NodeConstraint::Body, 1};
+  std::vector<PatchMotion> sliding = held;
+  sliding[m.findPatch("walls")] = {NodeConstraint::Slide, -1, within, HingeAxis{Vec3::Zero(), Vec3::UnitX()}};
+  MotionSpec spec;
+  spec.method = "smoothing";
+  const auto slide = makeMeshMotion(spec, m, bodies, sliding);
+  const auto hold = makeMeshMotion(spec, m, bodies, held);
+  std::set<int> leafletNodes = patchNodes(m, "leaflet_left");
+  for (int v : patchNodes(m, "leaflet_right")) leafletNodes.insert(v);
+  const auto distanceToLeaflets = [&](const Vec3& x) {
+    double d = 1e300;
+    for (int v : leafletNodes) d = std::min(d, (m.points()[v] - x).norm());
+    return d;
+  };
+  const auto radius = [](const Vec3& x) { return std::hypot(x.y(), x.z()); };
+  for (const double a : {43.0, 46.0}) {
+    const std::vector<Vec3> moved = slide->points({a * degree, a * degree});
+    double offSurface = 0.0, farMoved = 0.0, nearMoved = 0.0;
+    for (int v : patchNodes(m, "walls")) {
+      const Vec3& x = m.points()[v];
+      offSurface = std::max(offSurface, std::abs(radius(moved[v]) - radius(x)));
+      double& worst = distanceToLeaflets(x) < within ? nearMoved : farMoved;
+      worst = std::max(worst, (moved[v] - x).norm());
+    }
+    const MovedQuality s = movedQuality(m, moved), h = movedQuality(m, hold->points({a * degree, a * degree}));
+    std::printf("leaflets 40 -> %.0f deg: housing sliding within 3 mm: min V/V0 %.3f, max non-orthogonality %.1f deg, "
+                "wall nodes moved up to %.3f mm, off the housing %.2g m; held: %.3f, %.1f deg\n",
+                a, s.minVolumeRatio, s.maxNonOrthogonality, 1e3 * nearMoved, offSurface, h.minVolumeRatio,
+                h.maxNonOrthogonality);
+    EXPECT_LT(offSurface, 1e-15) << a;
+    EXPECT_EQ(farMoved, 0.0) << a;
+    EXPECT_GT(nearMoved, 1e-5) << a;
+    EXPECT_FALSE(s.inverted) << a;
+    EXPECT_GE(s.minVolumeRatio, h.minVolumeRatio) << a;
+    EXPECT_LE(s.maxNonOrthogonality, h.maxNonOrthogonality + 0.5) << a;
+  }
+  // a wall that is not a surface of revolution about the axis given is refused, naming the patch
+  sliding[m.findPatch("walls")].revolution = HingeAxis{Vec3::Zero(), Vec3::UnitY()};
+  try {
+    makeMeshMotion(spec, m, bodies, sliding);
+    FAIL() << "no error";
+  } catch (const fsi::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("[fluid.patches.walls] mesh_slide_axis: the wall is not a surface of revolution"),
+              std::string::npos)
+        << e.what();
   }
 }
