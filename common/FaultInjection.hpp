@@ -6,7 +6,9 @@
 ///   hang             the solve of that window never returns (the heartbeat thread goes on),
 ///   pause-checkpoint the process stops halfway through writing its checkpoint of that window,
 ///   long-operation   the solve of that window first spends longOperationFaultSeconds in a long
-///                    operation ("remeshing").
+///                    operation ("remeshing"),
+///   refuse           (fluid) the first solve of that window's iteration 1 answers that the
+///                    kinematics are refused, as a mesh that cannot take the motion does.
 /// Without FSI_FAULT nothing changes.
 
 #include <cstdint>

@@ -1,6 +1,7 @@
 /// \file main.cpp
 /// fsi-fluid: serves the coupler's commands with the fluid model of the case, or runs it alone.
 
+#include "common/FaultInjection.hpp"
 #include "common/Log.hpp"
 #include "common/app/ProcessOptions.hpp"
 #include "common/app/RunCheckpoint.hpp"
@@ -40,6 +41,7 @@ int fluidMain(int argc, char** argv) {
     return fluid::runFvStandalone(config, run.outputDir, structureStops(config));
   }
   std::unique_ptr<fluid::FluidModel> model;
+  bool refusedOnRequest = false; // FSI_FAULT "refuse" acts once
   common::SessionSettings session{transport::Role::Fluid, options.runId, options.heartbeat, run,
                                   structure::bodyNamesOf(config), resumed ? resumed->window + 1 : 0};
   const std::function<common::SolverCallbacks<transport::Loads>()> setup = [&] {
@@ -52,6 +54,15 @@ int fluidMain(int argc, char** argv) {
     common::SolverCallbacks<transport::Loads> callbacks;
     callbacks.solve = [&](const transport::Command& cmd) {
       common::startSolve(*model, cmd.action);
+      if (cmd.header.iteration == 1 && !refusedOnRequest && common::faultRequested("fluid", "refuse", cmd.header.window)) {
+        refusedOnRequest = true;
+        common::logWarning("FSI_FAULT: the kinematics of window ", cmd.header.window,
+                           ", iteration 1 are refused (a test asked for this fault)");
+        fluid::FluidResult r;
+        r.rejected = "refused on request (FSI_FAULT)";
+        for (const auto& k : cmd.kinematics) r.loads.push_back(transport::BodyLoads{k.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
+        return fluid::loadsMessage(r);
+      }
       const fluid::FluidResult r = model->advance(cmd.t, cmd.dt, cmd.kinematics);
       checkResult(r, cmd);
       return fluid::loadsMessage(r);

@@ -20,7 +20,7 @@ DefineConstant[
   leaflet_thickness = {0.95e-3, Name "leaflet_thickness"},
   leaflet_gap = {0.07e-3, Name "leaflet_gap"},
   leaflet_clearance = {0.15e-3, Name "leaflet_clearance"},
-  leaflet_end_clearance = {0.02e-3, Name "leaflet_end_clearance"}, // flat ends inside the open corners' span [m]
+  leaflet_end_clearance = {0.12e-3, Name "leaflet_end_clearance"}, // flat ends inside the open corners' span [m]
   leaflet_chord = {0, Name "leaflet_chord"},
   ventricular_length = {10e-3, Name "ventricular_length"},
   sinus_diameter_ratio = {1.41, Name "sinus_diameter_ratio"},

@@ -7,8 +7,9 @@
 # cells; with slot_block_width = 0, small unstructured cells: 420k). Both leaflets must move alike (the
 # model is symmetric), the face fluxes must be divergence-free after each remesh, the edges'
 # pressure differences must be written. Strong coupling (IQN-ILS), 4 windows at the same angle,
-# started impulsively at 10 rad/s: every window must converge, although an accelerated iterate
-# may ask for more motion than the mesh can take (the fluid refuses it, the coupler steps back).
+# started impulsively at 10 rad/s: every window must converge, although the fluid refuses the
+# first accelerated iterate of window 2 (FSI_FAULT "refuse", as a mesh that cannot take the motion
+# does) and the coupler steps back.
 source "$(dirname "$0")/lib.sh"
 case_dir="$FSI_SOURCE/cases/sjm27_3d"
 start=(--set fluid.mesh_parameters.mesh_level=0 --set structure.gamma=0.6 --set structure.initial_deg=24.85
@@ -18,7 +19,8 @@ weak=(--set coupling.scheme=weak --set time.end=3e-4 --set structure.initial_ome
 strong=(--set coupling.scheme=strong --set time.end=8e-5 --set structure.initial_omega=10)
 for scheme in weak strong; do
   declare -n extra=$scheme
-  run_within 280 "$case_dir" --out "$work/$scheme" "${start[@]}" "${extra[@]}" > "$work/$scheme.txt" 2>&1 ||
+  fault=""; [ "$scheme" = strong ] && fault="fluid:refuse@2"
+  FSI_FAULT="$fault" run_within 280 "$case_dir" --out "$work/$scheme" "${start[@]}" "${extra[@]}" > "$work/$scheme.txt" 2>&1 ||
     { tail -20 "$work/$scheme.txt"; tail -n 5 "$work/$scheme"/*.log; fail "$scheme run failed"; }
   pass "$scheme run finished: $(tail -1 "$work/$scheme.txt" | sed 's/.*run finished/run finished/')"
 done
@@ -43,6 +45,8 @@ for n, windows in (("weak", 15), ("strong", 4)):
         refused = open(f"{work}/{n}/coupler.log").read().count("the fluid could not take iterate")
         print(f"strong: {refused} iterates refused by the fluid")
         if refused < 1: print("strong: no iterate refused (the step-back path is not covered)"); ok = False
+        if "FSI_FAULT: the kinematics of window 2, iteration 1 are refused" not in open(f"{work}/{n}/fluid.log").read():
+            print("strong: the fluid did not refuse window 2's iterate 1"); ok = False
         continue
     if not left > 25.0: print(f"weak: the left leaflet is at {left} deg"); ok = False
     remeshes = list(csv.DictReader(open(f"{work}/{n}/remesh.csv")))
