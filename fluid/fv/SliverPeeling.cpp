@@ -30,6 +30,33 @@ Vec3 outwardNormal(const std::vector<Vec3>& p, const Triple& f, int opposite) {
   return len > 0.0 ? Vec3(n / len) : Vec3::Zero();
 }
 
+/// `in` without the cells `removed` and the boundary faces `faceGone`, with the faces `added`
+/// (those of patch -1 left out).
+MeshInput without(MeshInput in, const std::vector<char>& removed, const std::vector<char>& faceGone,
+                  const std::vector<std::pair<Triple, int>>& added) {
+  MeshInput out;
+  out.points = std::move(in.points);
+  out.patchNames = std::move(in.patchNames);
+  out.zoneNames = std::move(in.zoneNames);
+  for (int c = 0; c < in.cellNodes.size(); ++c)
+    if (!removed[c]) {
+      out.shapes.push_back(in.shapes[c]);
+      out.cellNodes.push_back(in.cellNodes[c]);
+      out.cellZones.push_back(in.cellZones[c]);
+    }
+  for (int b = 0; b < in.boundaryFaces.size(); ++b)
+    if (!faceGone[b]) {
+      out.boundaryFaces.push_back(in.boundaryFaces[b]);
+      out.boundaryPatch.push_back(in.boundaryPatch[b]);
+    }
+  for (const auto& [face, patch] : added)
+    if (patch >= 0) {
+      out.boundaryFaces.push_back(std::span<const int>(face.data(), face.size()));
+      out.boundaryPatch.push_back(patch);
+    }
+  return out;
+}
+
 } // namespace
 
 PeelReport peelBoundarySlivers(MeshInput& in, double minAngleDeg) {
@@ -94,28 +121,7 @@ PeelReport peelBoundarySlivers(MeshInput& in, double minAngleDeg) {
       }
     }
   }
-  if (report.cells == 0) return report;
-  MeshInput out;
-  out.points = std::move(in.points);
-  out.patchNames = std::move(in.patchNames);
-  out.zoneNames = std::move(in.zoneNames);
-  for (int c = 0; c < in.cellNodes.size(); ++c)
-    if (!removed[c]) {
-      out.shapes.push_back(in.shapes[c]);
-      out.cellNodes.push_back(in.cellNodes[c]);
-      out.cellZones.push_back(in.cellZones[c]);
-    }
-  for (int b = 0; b < in.boundaryFaces.size(); ++b)
-    if (!faceGone[b]) {
-      out.boundaryFaces.push_back(in.boundaryFaces[b]);
-      out.boundaryPatch.push_back(in.boundaryPatch[b]);
-    }
-  for (const auto& [face, patch] : added)
-    if (patch >= 0) {
-      out.boundaryFaces.push_back(std::span<const int>(face.data(), face.size()));
-      out.boundaryPatch.push_back(patch);
-    }
-  in = std::move(out);
+  if (report.cells > 0) in = without(std::move(in), removed, faceGone, added);
   return report;
 }
 
