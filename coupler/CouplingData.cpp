@@ -52,13 +52,14 @@ std::vector<transport::BodyLoads> blend(const std::vector<transport::BodyLoads>&
   return out;
 }
 
-void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alphaLimit, std::uint32_t window, double t) {
+void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alphaLimit, std::uint32_t window, double t,
+                     const char* remedy) {
   for (const auto& b : k) {
     FSI_CHECK(std::isfinite(b.theta) && std::isfinite(b.omega) && std::isfinite(b.alpha), "coupling diverged in window ",
               window, " (t = ", t, " s): body ", b.body, " has a non-finite state");
     FSI_CHECK(std::abs(b.alpha) <= alphaLimit, "coupling diverged in window ", window, " (t = ", t, " s): body ", b.body,
               " has |alpha| = ", std::abs(b.alpha), " rad/s^2, above [coupling] alpha_limit = ", alphaLimit,
-              " (weak coupling: lower w; or use scheme = \"strong\")");
+              " (", remedy, ")");
   }
 }
 

@@ -23,8 +23,10 @@ std::vector<transport::BodyKinematics> unstack(const Eigen::VectorXd& x, const s
 /// a + s (b − a) for every load component; when `a` is empty it is taken as zero.
 std::vector<transport::BodyLoads> blend(const std::vector<transport::BodyLoads>& a,
                                         const std::vector<transport::BodyLoads>& b, double s);
-/// Throws fsi::Error when a value is not finite or |α| exceeds `alphaLimit` [rad/s^2].
-void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alphaLimit, std::uint32_t window, double t);
+/// Throws fsi::Error when a value is not finite or |α| exceeds `alphaLimit` [rad/s^2]; the
+/// message ends with `remedy`.
+void checkDivergence(const std::vector<transport::BodyKinematics>& k, double alphaLimit, std::uint32_t window, double t,
+                     const char* remedy = "weak coupling: lower w; or use scheme = \"strong\"");
 /// Throws fsi::Error with the fluid's reason when it could not take the kinematics of the window.
 void checkTaken(const transport::Loads& loads, std::uint32_t window, double t);
 

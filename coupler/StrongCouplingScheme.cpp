@@ -8,6 +8,7 @@
 #include "common/checkpoint/ByteWriter.hpp"
 
 #include <algorithm>
+#include <limits>
 
 namespace fsi::coupler {
 
@@ -76,7 +77,9 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
   const auto predicted = predictLoads();
   Step step{window, 0, t, dt, transport::Action::Advance};
   auto [structure, loads] = link_.solveStructureThenFluid(step, predicted);
-  checkDivergence(structure.bodies, settings_.alphaLimit, window, t);
+  // an iterate may go beyond alpha_limit on its way; the window's last state may not
+  const double noLimit = std::numeric_limits<double>::infinity();
+  checkDivergence(structure.bodies, noLimit, window, t);
   // a stop reached or left changes the fixed-point map: earlier windows' secants mislead
   if (stopsChanged(structure.bodies, lastKinematics_)) acceleration_->forget();
   const Eigen::VectorXd scale = scalesOf(structure.bodies);
@@ -94,7 +97,7 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
   for (int k = 1;; ++k) {
     step.iteration += 1;
     structure = link_.solveStructure(step, loads.bodies);
-    checkDivergence(structure.bodies, settings_.alphaLimit, window, t);
+    checkDivergence(structure.bodies, noLimit, window, t);
     const auto& xt = structure.bodies;
     const bool cTheta = theta_.measure(quantityOf(x, Quantity::Theta), quantityOf(xt, Quantity::Theta));
     const bool cOmega = omega_.measure(quantityOf(x, Quantity::Omega), quantityOf(xt, Quantity::Omega));
@@ -116,6 +119,9 @@ WindowResult StrongCouplingScheme::runWindow(std::uint32_t window, double t, dou
     // in place of the rejected proposal, a relaxed fixed-point step toward the structure's answer
     if (!loads.rejected.empty()) loads = retreat(step, x, taken, xt, loads, retreats, true);
   }
+  checkDivergence(structure.bodies, settings_.alphaLimit, window, t,
+                  result.converged ? "the window's converged state; check the case's loads"
+                                   : "the window's last iterate, not converged; check the case's loads");
   acceleration_->windowConverged();
   lastKinematics_ = structure.bodies;
   result.kinematics = structure.bodies;

@@ -49,15 +49,26 @@ using Refusal = std::function<bool(double, const std::vector<transport::BodyKine
 /// A fluid that refuses the kinematics `refuse` picks, as a mesh that cannot follow a motion
 /// does, and otherwise is the model it wraps. A refused answer's moments are NaN, so that a
 /// scheme that took them would fail; `resent` counts refused kinematics sent again unchanged
-/// (those within round-off of the last ones taken, which a real fluid would take, aside).
+/// (those within round-off of the last ones taken, which a real fluid would take, aside). With
+/// `overshoot` > 0 a picked solve is answered instead, with the wrapped model's moments times it.
 class RefusingFluid final : public fluid::FluidModel {
 public:
-  RefusingFluid(std::unique_ptr<fluid::FluidModel> inner, Refusal refuse)
-      : inner_(std::move(inner)), refuse_(std::move(refuse)) {}
+  RefusingFluid(std::unique_ptr<fluid::FluidModel> inner, Refusal refuse, double overshoot = 0.0)
+      : inner_(std::move(inner)), refuse_(std::move(refuse)), overshoot_(overshoot) {}
   fluid::FluidResult advance(double t, double dt, const std::vector<transport::BodyKinematics>& bodies) override {
     if (!lastRefused_.empty() && distance(bodies, lastRefused_) == 0.0) ++resent;
     lastRefused_.clear();
-    if (refuse_(t, bodies, solves_++)) {
+    const bool picked = refuse_(t, bodies, solves_++);
+    if (picked && overshoot_ > 0.0) {
+      ++refused;
+      fluid::FluidResult r = inner_->advance(t, dt, bodies);
+      for (auto& l : r.loads) {
+        l.momentPressure *= overshoot_;
+        l.momentViscous *= overshoot_;
+      }
+      return r;
+    }
+    if (picked) {
       ++refused;
       // kinematics within round-off of the last taken would be taken by a fluid that refuses motions
       if (lastTaken_.empty() || distance(bodies, lastTaken_) > 1e-10) lastRefused_ = bodies;
@@ -81,6 +92,7 @@ public:
 private:
   std::unique_ptr<fluid::FluidModel> inner_;
   Refusal refuse_;
+  double overshoot_;
   int solves_ = 0;
   std::vector<transport::BodyKinematics> lastRefused_, lastTaken_;
   /// Largest difference of θ [rad] and ω [rad/s] between two sets of kinematics.
@@ -95,13 +107,13 @@ private:
 /// Runs `windows` windows of a case in-process (no DDS) and returns the left leaflet's trajectory;
 /// with `refuse`, the fluid refuses the kinematics it picks and `refused` counts them.
 Trajectory runCase(const std::string& toml, int windows, double dt, const Refusal& refuse = {},
-                   int* refused = nullptr, int* resent = nullptr) {
+                   int* refused = nullptr, int* resent = nullptr, double overshoot = 0.0) {
   const auto config = common::Config::fromString(toml, lumpedCase() / "case.toml");
   auto structure = structure::makeStructureModel(config);
   std::unique_ptr<fluid::FluidModel> fluid = fluid::makeFluidModel(config, {});
   RefusingFluid* refusing = nullptr;
   if (refuse) {
-    auto r = std::make_unique<RefusingFluid>(std::move(fluid), refuse);
+    auto r = std::make_unique<RefusingFluid>(std::move(fluid), refuse, overshoot);
     refusing = r.get();
     fluid = std::move(r);
   }
@@ -284,6 +296,44 @@ TEST(CouplingScheme, RampedRelaxationFollowsTheStrongSolutionMoreClosely) {
   std::printf("largest angle difference from strong coupling: w = 0.01 %.3e rad, ramp %.3e rad\n", lagConstant,
               lagRamped);
   EXPECT_LT(lagRamped, 0.5 * lagConstant); // measured: 2.34e-2 rad vs 7.2e-3 rad
+}
+
+TEST(CouplingScheme, AStrongIterateBeyondAlphaLimitDoesNotStopAConvergingWindow) {
+  const int windows = 100;
+  const double dt = 2e-5;
+  const std::string iqn = lumped("scheme = \"strong\"\nacceleration = \"iqn-ils\"\nrel_tolerance = 1e-10\n"
+                                 "abs_tolerance_theta = 1e-13\nabs_tolerance_omega = 1e-10\nmax_iterations = 200\n"
+                                 "alpha_limit = 1e6\n");
+  const auto free = runCase(iqn, windows, dt);
+  double largest = 0.0;
+  for (double a : free.alpha) largest = std::max(largest, std::abs(a));
+  ASSERT_LT(largest, 1e6);
+  // the second solve of every fifth window answered with the moment times 1e6: that iterate's
+  // structure answer is far beyond alpha_limit, the converged windows are not
+  int overshot = 0;
+  double lastT = -1.0;
+  int solveInWindow = 0;
+  const auto t = runCase(
+      iqn, windows, dt,
+      [&](double t, const auto&, int) {
+        solveInWindow = t > lastT ? 0 : solveInWindow + 1;
+        lastT = std::max(lastT, t);
+        return static_cast<int>(std::lround(t / dt)) % 5 == 1 && solveInWindow == 1;
+      },
+      &overshot, nullptr, 1e6);
+  double d = 0.0;
+  for (int n = 0; n < windows; ++n) d = std::max(d, std::abs(t.theta[n] - free.theta[n]));
+  EXPECT_GE(overshot, windows / 5 - 2); // (a window converged by its first solve has no second one)
+  EXPECT_LT(d, 1e-9);
+  std::printf("%d iterates answered with 1e6 times the moment: max |dθ| %.2e, %.2f iterations per window (%.2f without); "
+              "largest converged |α| %.3g rad/s^2\n", overshot, d, t.meanIterations(), free.meanIterations(), largest);
+  // a window that ends beyond the limit still stops the run
+  try {
+    runCase(lumped("scheme = \"strong\"\nacceleration = \"iqn-ils\"\nalpha_limit = 1.0\n"), 3, dt);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("coupling diverged"), std::string::npos) << e.what();
+  }
 }
 
 TEST(CouplingScheme, StrongCouplingStepsBackWhenTheFluidRefusesAnIterate) {
