@@ -31,6 +31,14 @@ struct FluidResult {
   std::string rejected;
 };
 
+/// The answer to kinematics a model cannot take: the reason, and zero loads for every body.
+inline FluidResult refusedResult(const std::vector<transport::BodyKinematics>& bodies, std::string reason) {
+  FluidResult r;
+  r.rejected = std::move(reason);
+  for (const auto& k : bodies) r.loads.push_back(transport::BodyLoads{k.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
+  return r;
+}
+
 /// The coupling message carrying `result`.
 inline transport::Loads loadsMessage(const FluidResult& result) {
   transport::Loads l;

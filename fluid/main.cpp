@@ -58,10 +58,7 @@ int fluidMain(int argc, char** argv) {
         refusedOnRequest = true;
         common::logWarning("FSI_FAULT: the kinematics of window ", cmd.header.window,
                            ", iteration 1 are refused (a test asked for this fault)");
-        fluid::FluidResult r;
-        r.rejected = "refused on request (FSI_FAULT)";
-        for (const auto& k : cmd.kinematics) r.loads.push_back(transport::BodyLoads{k.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
-        return fluid::loadsMessage(r);
+        return fluid::loadsMessage(fluid::refusedResult(cmd.kinematics, "refused on request (FSI_FAULT)"));
       }
       const fluid::FluidResult r = model->advance(cmd.t, cmd.dt, cmd.kinematics);
       checkResult(r, cmd);

@@ -121,10 +121,8 @@ public:
         moveBodies(bodyStates(bodies), dt);
       } catch (const fv::MotionRejected& e) {
         if (!saved_) throw; // a stand-alone run cannot try other kinematics
-        r.rejected = e.what();
-        common::logWarning("fv: the kinematics of the step to t = ", t + dt, " s are refused: ", r.rejected);
-        for (const auto& k : bodies) r.loads.push_back(transport::BodyLoads{k.body, 0.0, 0.0, {0.0, 0.0, 0.0}});
-        return r;
+        common::logWarning("fv: the kinematics of the step to t = ", t + dt, " s are refused: ", e.what());
+        return refusedResult(bodies, e.what());
       }
     }
     last_ = solver_->step(dt);

@@ -128,8 +128,7 @@ void FvSolver::setUpMesh(std::shared_ptr<const MeshMotion> motion, bool pressure
     for (std::size_t pi = 0; pi < m.patches().size(); ++pi)
       if (conditions_[pi]->nodesSlideWithin() > 0.0) {
         patchMotion[pi] = {NodeConstraint::Slide, -1, conditions_[pi]->nodesSlideWithin()};
-        const auto& axis = settings_.patches.at(conditionPatches_[pi]).meshSlideAxis;
-        if (axis) patchMotion[pi].revolution = HingeAxis{axis->first, axis->second};
+        if (const auto axis = conditions_[pi]->nodesSlideAxis()) patchMotion[pi].revolution = HingeAxis{axis->first, axis->second};
       }
     for (std::size_t b = 0; b < settings_.bodies.size(); ++b)
       patchMotion[static_cast<std::size_t>(patchIndex(settings_.bodies[b].patch))] = {NodeConstraint::Body,

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace fsi::fluid::fv {
 
@@ -21,6 +22,14 @@ constexpr double kSameNormal = 1e-6;
 /// A face of a surface of revolution at a node: the sine of its normal's angle to the node's
 /// meridian plane is below this (the facets of a curved wall lean by about their size over the radius).
 constexpr double kRevolutionTilt = 0.25;
+
+/// The unit azimuthal direction about `ax` at x, and x's distance to the axis (0: on it, no direction).
+std::pair<Vec3, double> azimuthalAt(const HingeAxis& ax, const Vec3& x) {
+  const Vec3 rel = x - ax.point;
+  const Vec3 radial = rel - rel.dot(ax.direction) * ax.direction;
+  const double r = radial.norm();
+  return {r > 0.0 ? Vec3(ax.direction.cross(radial / r)) : Vec3::Zero(), r};
+}
 
 /// The nodes of the bodies' patches (each once); fsi::Error if there are none.
 std::vector<Vec3> bodyPoints(const Mesh& mesh, const std::vector<PatchMotion>& patches) {
@@ -143,13 +152,11 @@ void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<Pat
           continue;
         }
         const HingeAxis& ax = revolutionAxes_[static_cast<std::size_t>(axis)];
-        const Vec3 rel = reference_[v] - ax.point;
-        const Vec3 radial = rel - rel.dot(ax.direction) * ax.direction;
-        if (radial.norm() < 1e-9) { // on the axis: it stays
+        const auto [azimuthal, r] = azimuthalAt(ax, reference_[v]);
+        if (r < 1e-9) { // on the axis: it stays
           fixed_[v] = 1;
           continue;
         }
-        const Vec3 azimuthal = ax.direction.cross(radial.normalized());
         FSI_CHECK(std::abs(nf.dot(azimuthal)) < kRevolutionTilt, "[fluid.patches.", mesh.patches()[pi].name,
                   "] mesh_slide_axis: the wall is not a surface of revolution about the axis through (",
                   pointText(ax.point), ") along (", pointText(ax.direction), "): its face at (",
@@ -166,11 +173,8 @@ void SmoothedMeshMotion::addSlidingWalls(const Mesh& mesh, const std::vector<Pat
 
 Vec3 SmoothedMeshMotion::revolutionPoint(int v, const Vec3& d) const {
   const HingeAxis& ax = revolutionAxes_[static_cast<std::size_t>(revolutionOf_[v])];
-  const Vec3 rel = reference_[v] - ax.point;
-  const Vec3 radial = rel - rel.dot(ax.direction) * ax.direction;
-  const double r = radial.norm();
-  const Vec3 azimuthal = ax.direction.cross(radial / r);
-  return ax.point + ax.rotation(d.dot(azimuthal) / r) * rel;
+  const auto [azimuthal, r] = azimuthalAt(ax, reference_[v]);
+  return ax.point + ax.rotation(d.dot(azimuthal) / r) * (reference_[v] - ax.point);
 }
 
 void SmoothedMeshMotion::solveBlend(const Mesh& mesh, const MotionSpec& spec, const PointSearch& bodyNodes) {
@@ -324,16 +328,18 @@ std::vector<Vec3> SmoothedMeshMotion::points(const std::vector<double>& angles) 
   for (int v = 0; v < n; ++v)
     if (bodyOf_[v] < 0 && !fixed_[v]) d[v] = blendedDisplacement(v, rot, turn);
   if (correction_) { // the harmonic extension of what the sliding walls' nodes drop
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(correction_->size(), 3);
-    for (const auto& [row, w, weight] : wallCoupling_) {
-      Vec3 dropped = Vec3::Zero();
+    std::vector<Vec3> dropped(static_cast<std::size_t>(n), Vec3::Zero()); // by each sliding wall node
+#pragma omp parallel for schedule(static)
+    for (int w = 0; w < n; ++w) {
+      if (wallReach_[w] <= 0.0) continue;
       if (revolutionOf_[w] >= 0)
-        dropped = revolutionPoint(w, d[w]) - reference_[w] - d[w];
+        dropped[w] = revolutionPoint(w, d[w]) - reference_[w] - d[w];
       else
         for (int k = slideStart_[w]; k < slideStart_[w + 1]; ++k)
-          if (slideIsWall_[k]) dropped -= d[w].dot(slideNormals_[k]) * slideNormals_[k];
-      rhs.row(row) += weight * dropped.transpose();
+          if (slideIsWall_[k]) dropped[w] -= d[w].dot(slideNormals_[k]) * slideNormals_[k];
     }
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(correction_->size(), 3);
+    for (const auto& [row, w, weight] : wallCoupling_) rhs.row(row) += weight * dropped[w].transpose();
     const Eigen::MatrixXd c = correction_->solve(rhs);
     for (int v = 0; v < n; ++v)
       if (correctionUnknown_[v] >= 0) d[v] += c.row(correctionUnknown_[v]).transpose();

@@ -8,6 +8,8 @@
 #include "fluid/fv/Mesh.hpp"
 #include "fluid/fv/patch/PatchSpec.hpp"
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 namespace fsi::fluid::fv {
@@ -43,6 +45,9 @@ public:
   /// When the mesh moves, the patch's nodes closer than this to a body [m] may slide in its plane
   /// (0: none, infinity: all; the others stay, or turn with the patch's body).
   virtual double nodesSlideWithin() const { return 0.0; }
+  /// With nodesSlideWithin(): the patch is a surface of revolution about this axis (point [m], unit
+  /// direction), about which its nodes turn instead of sliding in its planes (none: planes).
+  virtual std::optional<std::pair<Vec3, Vec3>> nodesSlideAxis() const { return std::nullopt; }
   /// Imposed pressure at time t [Pa] (fixesPressure() only).
   virtual double pressure(double /*t*/) const { return 0.0; }
   /// Imposed pressure on a face whose velocity is ub, at time t [Pa] (fixesPressure() only).

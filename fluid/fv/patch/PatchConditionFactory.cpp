@@ -11,7 +11,7 @@ namespace fsi::fluid::fv {
 
 std::unique_ptr<PatchCondition> makePatchCondition(const PatchSpec& spec, double density) {
   switch (spec.type) {
-  case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity, spec.meshSlideWithin);
+  case PatchType::Wall: return std::make_unique<WallCondition>(spec.wallVelocity, spec.meshSlideWithin, spec.meshSlideAxis);
   case PatchType::VelocityInlet: return std::make_unique<VelocityInletCondition>(spec);
   case PatchType::PressureInlet:
   case PatchType::PressureOutlet:

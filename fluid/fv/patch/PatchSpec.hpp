@@ -54,7 +54,7 @@ struct PatchSpec {
   std::optional<WindkesselSpec> windkessel;         ///< pressure outlet: its pressure from a Windkessel (replaces pressure)
   double meshSlideWithin = 0.0;                     ///< wall: on a moving mesh its nodes this close to a body [m] slide along its planar parts
   /// wall with meshSlideWithin: a surface of revolution about the axis (point [m], unit direction)
-  /// along which its nodes slide instead
+  /// about which its nodes turn instead of sliding in its planes
   std::optional<std::pair<Vec3, Vec3>> meshSlideAxis;
 
   /// True when pressure is imposed (pressure inlet/outlet).

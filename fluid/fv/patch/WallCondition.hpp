@@ -11,12 +11,15 @@ namespace fsi::fluid::fv {
 class WallCondition : public PatchCondition {
 public:
   /// A wall whose surface moves with `velocity` [m/s] (tangential; zero for a wall at rest); its
-  /// mesh nodes closer than `slideWithin` [m] to a body slide along its planar parts, the others stay.
-  explicit WallCondition(const Vec3& velocity = Vec3::Zero(), double slideWithin = 0.0)
-      : velocity_(velocity), slideWithin_(slideWithin) {}
+  /// mesh nodes closer than `slideWithin` [m] to a body slide along its planar parts, or turn about
+  /// `slideAxis` (point, unit direction) when it is a surface of revolution; the others stay.
+  explicit WallCondition(const Vec3& velocity = Vec3::Zero(), double slideWithin = 0.0,
+                         std::optional<std::pair<Vec3, Vec3>> slideAxis = std::nullopt)
+      : velocity_(velocity), slideWithin_(slideWithin), slideAxis_(std::move(slideAxis)) {}
   PatchType type() const final { return PatchType::Wall; }
   bool fixesVelocity() const final { return true; }
   double nodesSlideWithin() const final { return slideWithin_; }
+  std::optional<std::pair<Vec3, Vec3>> nodesSlideAxis() const final { return slideAxis_; }
   Vec3 velocity(const BoundaryFace& face, const Vec3& uP, double t) const override;
   /// Friction mu |S|/d_n (u_b - u_P), implicit in u_P; where the face is not flagged
   /// wholeDifference the normal part is taken back explicitly (at a no-slip wall d(u.n)/dn = 0 by
@@ -29,6 +32,7 @@ public:
 private:
   Vec3 velocity_;
   double slideWithin_;
+  std::optional<std::pair<Vec3, Vec3>> slideAxis_;
 };
 
 } // namespace fsi::fluid::fv
