@@ -14,10 +14,13 @@ for scheme in weak strong; do
     { tail -20 "$work/$scheme.txt"; fail "$scheme run failed"; }
   pass "$scheme run finished"
 done
-# the progress lines (every 5 s without a terminal) give the remesh count and the time left
-line=$(grep -E "^t .* remesh(es)? .*left\)" "$work/strong.txt" | tail -1)
-[ -n "$line" ] || { grep -E "^t " "$work/strong.txt" | tail -3; fail "no progress line with the remeshes and the time left"; }
-pass "progress line: $line"
+# the progress lines (every 5 s without a terminal) give the time left, and the remesh count once
+# there was one (the last line, written at the end, has it for sure)
+line=$(grep -E "^t .*left\)" "$work/strong.txt" | tail -1 || true)
+[ -n "$line" ] || { grep -E "^t " "$work/strong.txt" | tail -3; fail "no progress line with the time left"; }
+last=$(grep -E "run finished in .* remesh(es)? " "$work/strong.txt" || true)
+[ -n "$last" ] || { tail -3 "$work/strong.txt"; fail "the last progress line does not give the remeshes"; }
+pass "progress lines: $line; $last"
 $PY - "$work" <<'PYEOF' || fail "hinged plate figures"
 import csv, math, re, sys
 work = sys.argv[1]

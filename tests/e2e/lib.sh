@@ -26,12 +26,15 @@ PYEOF
 }
 # Rows of a CSV file (without its header).
 rows() { echo $(( $(wc -l < "$1") - 1 )); }
-# Waits until FILE has more than N lines (at most ~20 s).
+# Waits until FILE has more than N lines, at most ~60 s: longer than the 30 s a process may take
+# to hear its peers, so a run that cannot start fails on its own first. On a time-out the tails of
+# the logs next to FILE are printed.
 wait_rows() { # file, n
-  for _ in $(seq 1 2000); do
+  for _ in $(seq 1 6000); do
     [ -f "$1" ] && [ "$(wc -l < "$1")" -gt "$2" ] && return 0
     sleep 0.01
   done
+  for f in "$(dirname "$1")"/*.log; do [ -f "$f" ] && { echo "--- $f" >&2; tail -15 "$f" >&2; }; done
   return 1
 }
 # Seconds since a `date +%s.%N` time stamp.
