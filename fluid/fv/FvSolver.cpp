@@ -710,7 +710,11 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
     Eigen::VectorXd rhs = -divStar;
     for (int f = nif; f < m.nFaces(); ++f) rhs[own[f]] += dca[f] * psiFixed[f - nif];
     if (corr > 0) rhs += fvc::nonOrthFlux(m, gpsi, &kflux, nonOrthLimit(psi));
-    const SolveStatus st = pressureSolver_->solve(rhs, psi);
+    // before the last corrector an inexact solve, from which the last solves the whole equation
+    const bool last = corr == settings_.nonOrthCorrectors;
+    const SolveStatus st = last || settings_.pressureRelativeTolerance <= 0.0
+                               ? pressureSolver_->solve(rhs, psi)
+                               : pressureSolver_->solveReduced(rhs, psi, settings_.pressureRelativeTolerance);
     rep.pressure = st;
     if (!st.converged) rep.converged = false;
     for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {

@@ -7,6 +7,8 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 
+#include <algorithm>
+
 namespace fsi::fluid::fv {
 
 namespace {
@@ -213,9 +215,15 @@ SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, 
   return solve(b, x, tolerance, false);
 }
 
-SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, bool counted) {
+SolveStatus PressureSolver::solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x, double fraction) {
+  return solve(b, x, tolerance_, false, fraction);
+}
+
+SolveStatus PressureSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, bool counted,
+                                  double fraction) {
   SolveStatus st;
   st.initialResidual = relResidual(*impl_->matrix, b, x);
+  tolerance = std::max(tolerance, fraction * st.initialResidual);
   if (b.norm() == 0.0) {
     x.setZero();
     return st;

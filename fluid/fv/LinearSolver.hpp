@@ -52,6 +52,10 @@ public:
   /// Solves for x to the relative `tolerance` instead of the solver's; the solve does not count
   /// toward the reuse decisions (a one-off solve, e.g. a projection).
   SolveStatus solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance);
+  /// Solves for x until the residual has fallen to `fraction` of its initial value (or to the
+  /// solver's tolerance, if that comes first): an inexact solve whose error a later solve
+  /// removes (OpenFOAM's relTol). It does not count toward the reuse decisions.
+  SolveStatus solveReduced(const Eigen::VectorXd& b, Eigen::VectorXd& x, double fraction);
   /// The method in use.
   Kind kind() const { return kind_; }
   /// Bytes held by the factor or preconditioner (approximate).
@@ -80,7 +84,7 @@ public:
 
 private:
   void setUp();
-  SolveStatus solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, bool counted);
+  SolveStatus solve(const Eigen::VectorXd& b, Eigen::VectorXd& x, double tolerance, bool counted, double fraction = 0.0);
   struct Impl;
   Kind kind_;
   double tolerance_;

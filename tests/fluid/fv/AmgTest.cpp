@@ -1,5 +1,6 @@
 // AMG-preconditioned CG for the pressure matrix: agrees with the direct solve, converges in few
-// iterations independently of the mesh size, and is the same on 1 and 2 threads.
+// iterations independently of the mesh size, and is the same on 1 and 2 threads; a reduced
+// solve stops at its fraction of the initial residual.
 #include "FvTestMeshes.hpp"
 
 #include "fluid/fv/Amg.hpp"
@@ -65,6 +66,33 @@ TEST(FvAmg, SameOnTwoThreads) {
   const int i2 = amgIterations(0.1, 2, &x2);
   EXPECT_EQ(i1, i2);
   EXPECT_LT((x1 - x2).norm() / x1.norm(), 1e-9);
+}
+
+// A reduced solve stops once its residual is the given fraction of the initial one, with fewer
+// iterations than a full one; a full solve from there reaches the tolerance.
+TEST(FvAmg, ReducedSolveStopsAtItsFraction) {
+  const auto dir = test::scratchDir("amg_reduced");
+  const Mesh m = readGmshMesh(test::makePipeMesh(dir / "pipe.msh", 0.5, 2.0, 0.1));
+  const SparseMatrixRM a = pressureMatrix(m);
+  Eigen::VectorXd b(m.nCells());
+  for (int c = 0; c < m.nCells(); ++c) b[c] = m.cellVolumes()[c] * std::sin(3.0 * m.cellCentres()[c].x());
+  PressureSolver solver(PressureSolver::Kind::Amg, 1e-10, 200);
+  solver.setMatrix(a);
+  Eigen::VectorXd full = Eigen::VectorXd::Zero(m.nCells());
+  const SolveStatus whole = solver.solve(b, full);
+  Eigen::VectorXd x = Eigen::VectorXd::Constant(m.nCells(), 0.01); // not the zero guess
+  const SolveStatus reduced = solver.solveReduced(b, x, 1e-2);
+  RecordProperty("iterations_full", whole.iterations);
+  RecordProperty("iterations_reduced", reduced.iterations);
+  EXPECT_TRUE(reduced.converged);
+  EXPECT_GT(reduced.initialResidual, 0.0);
+  EXPECT_LE((b - a * x).norm() / b.norm(), 1.01e-2 * reduced.initialResidual);
+  EXPECT_GT((b - a * x).norm() / b.norm(), 1e-10);
+  EXPECT_LT(reduced.iterations, whole.iterations / 2);
+  const SolveStatus rest = solver.solve(b, x);
+  EXPECT_TRUE(rest.converged);
+  EXPECT_LT((b - a * x).norm() / b.norm(), 1.1e-10);
+  EXPECT_LT((x - full).norm() / full.norm(), 1e-8);
 }
 
 } // namespace
