@@ -1,19 +1,15 @@
 #include "fluid/fv/Fvc.hpp"
 
+#include "fluid/fv/FaceSums.hpp"
+
 #include <algorithm>
 
 namespace fsi::fluid::fv::fvc {
 
 Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux) {
-  Eigen::VectorXd d = Eigen::VectorXd::Zero(mesh.nCells());
-  const auto& own = mesh.owner();
-  const auto& nei = mesh.neighbour();
-  const int nif = mesh.nInternalFaces();
-  for (int f = 0; f < nif; ++f) {
-    d[own[f]] += faceFlux[f];
-    d[nei[f]] -= faceFlux[f];
-  }
-  for (int f = nif; f < mesh.nFaces(); ++f) d[own[f]] += faceFlux[f];
+  Eigen::VectorXd d(mesh.nCells());
+  sumOverCellFaces<double>(
+      mesh, [&](int f) { return faceFlux[f]; }, [&](int c, double sum) { d[c] = sum; });
   return d;
 }
 
@@ -27,15 +23,19 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
   const auto& cf = mesh.faceCentres();
   const auto& cc = mesh.cellCentres();
   const bool limited = scheme == ConvectionScheme::LimitedLinearUpwind;
-  for (int f = 0; f < mesh.nInternalFaces(); ++f) {
+  const int nif = mesh.nInternalFaces();
+  std::vector<double> q(static_cast<std::size_t>(mesh.nFaces()), 0.0); // minus the face's correction flux
+#pragma omp parallel for schedule(static) if (nif > 20000)
+  for (int f = 0; f < nif; ++f) {
     const double F = flux[f];
     const int c = F >= 0.0 ? own[f] : nei[f];
     const int d = F >= 0.0 ? nei[f] : own[f];
     double corr = gradU.row(c).dot((cf[f] - cc[c]).transpose());
     if (limited) corr = std::clamp(corr, std::min(u[c], u[d]) - u[c], std::max(u[c], u[d]) - u[c]);
-    src[own[f]] -= F * corr;
-    src[nei[f]] += F * corr;
+    q[f] = -(F * corr);
   }
+  sumOverCellFaces<double>(
+      mesh, [&](int f) { return q[f]; }, [&](int c, double sum) { src[c] = sum; });
   return src;
 }
 
@@ -45,23 +45,27 @@ Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradFi
 
 Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::VectorXd* faceFlux,
                             const NonOrthLimit& limit) {
-  Eigen::VectorXd s = Eigen::VectorXd::Zero(mesh.nCells());
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
   const auto& w = mesh.weights();
-  if (faceFlux) faceFlux->setZero(mesh.nFaces());
-  for (int f = 0; f < mesh.nInternalFaces(); ++f) {
+  const int nif = mesh.nInternalFaces();
+  Eigen::VectorXd local;
+  Eigen::VectorXd& q = faceFlux ? *faceFlux : local;
+  q.setZero(mesh.nFaces());
+#pragma omp parallel for schedule(static) if (nif > 20000)
+  for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
     const Vec3 g = (w[f] * cellGrad.row(a) + (1.0 - w[f]) * cellGrad.row(b)).transpose();
-    double q = mesh.nonOrthCorrection(f).dot(g);
+    double qf = mesh.nonOrthCorrection(f).dot(g);
     if (limit.values) {
       const double bound = limit.ratio * mesh.deltaCoeffArea()[f] * std::abs((*limit.values)[b] - (*limit.values)[a]);
-      q = std::clamp(q, -bound, bound);
+      qf = std::clamp(qf, -bound, bound);
     }
-    s[a] += q;
-    s[b] -= q;
-    if (faceFlux) (*faceFlux)[f] = q;
+    q[f] = qf;
   }
+  Eigen::VectorXd s(mesh.nCells());
+  sumOverCellFaces<double>(
+      mesh, [&](int f) { return q[f]; }, [&](int c, double sum) { s[c] = sum; });
   return s;
 }
 

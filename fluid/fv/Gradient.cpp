@@ -1,6 +1,7 @@
 #include "fluid/fv/Gradient.hpp"
 
 #include "common/Error.hpp"
+#include "fluid/fv/FaceSums.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -248,21 +249,23 @@ GradField Gradient::gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const E
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
-  GradField g = GradField::Zero(n, 3);
   const auto& S = m.faceAreas();
   const auto& w = m.weights();
+  const auto& vol = m.cellVolumes();
+  std::vector<double> pf(static_cast<std::size_t>(m.nFaces())); // face values
+#pragma omp parallel for schedule(static) if (nif > 20000)
   for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
-    double pf = w[f] * cell[a] + (1.0 - w[f]) * cell[b];
+    pf[f] = w[f] * cell[a] + (1.0 - w[f]) * cell[b];
     if (correction) {
       const Vec3 skew = m.skewVector(f);
-      pf += (w[f] * correction->row(a) + (1.0 - w[f]) * correction->row(b)).dot(skew.transpose());
+      pf[f] += (w[f] * correction->row(a) + (1.0 - w[f]) * correction->row(b)).dot(skew.transpose());
     }
-    g.row(a) += pf * S[f].transpose();
-    g.row(b) -= pf * S[f].transpose();
   }
-  for (int f = nif; f < m.nFaces(); ++f) g.row(own[f]) += boundary[f - nif] * S[f].transpose();
-  for (int c = 0; c < n; ++c) g.row(c) /= m.cellVolumes()[c];
+  for (int f = nif; f < m.nFaces(); ++f) pf[f] = boundary[f - nif];
+  GradField g(n, 3);
+  sumOverCellFaces<Vec3>(
+      m, [&](int f) { return Vec3(pf[f] * S[f]); }, [&](int c, const Vec3& sum) { g.row(c) = sum.transpose() / vol[c]; });
   return g;
 }
 
