@@ -434,10 +434,12 @@ namespace {
 constexpr double rad2deg = 180.0 / 3.14159265358979323846;
 } // namespace
 
-double Mesh::faceNonOrthogonality(int f) const {
+double Mesh::faceNonOrthogonality(int f) const { return std::acos(faceOrthogonality(f)) * rad2deg; }
+
+double Mesh::faceOrthogonality(int f) const {
   const Vec3& S = faceAreas_[f];
   const Vec3 d = delta(f);
-  return std::acos(std::clamp(d.dot(S) / (d.norm() * S.norm()), -1.0, 1.0)) * rad2deg;
+  return std::clamp(d.dot(S) / (d.norm() * S.norm()), -1.0, 1.0);
 }
 
 double Mesh::faceSkewness(int f) const {
@@ -450,14 +452,15 @@ double Mesh::faceSkewness(int f) const {
 
 MeshQuality Mesh::measureQuality() const {
   MeshQuality q;
-  double sumNonOrth = 0.0;
+  // the largest angle is that of the smallest cosine (acos decreases): one acos in all
+  double minCos = 1.0, maxSkew = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : minCos) reduction(max : maxSkew) if (nInternal_ > 20000)
   for (int f = 0; f < nInternal_; ++f) {
-    const double angle = faceNonOrthogonality(f);
-    q.maxNonOrthogonality = std::max(q.maxNonOrthogonality, angle);
-    q.maxSkewness = std::max(q.maxSkewness, faceSkewness(f));
-    sumNonOrth += angle;
+    minCos = std::min(minCos, faceOrthogonality(f));
+    maxSkew = std::max(maxSkew, faceSkewness(f));
   }
-  q.meanNonOrthogonality = nInternal_ > 0 ? sumNonOrth / nInternal_ : 0.0;
+  q.maxNonOrthogonality = nInternal_ > 0 ? std::acos(minCos) * rad2deg : 0.0;
+  q.maxSkewness = maxSkew;
   q.minVolume = *std::min_element(cellVolumes_.begin(), cellVolumes_.end());
   q.maxVolume = *std::max_element(cellVolumes_.begin(), cellVolumes_.end());
   q.totalVolume = std::accumulate(cellVolumes_.begin(), cellVolumes_.end(), 0.0);
@@ -470,6 +473,12 @@ const MeshQuality& Mesh::quality() const {
     qualityStale_ = false;
   }
   return quality_;
+}
+
+double Mesh::meanNonOrthogonality() const {
+  double sum = 0.0;
+  for (int f = 0; f < nInternal_; ++f) sum += faceNonOrthogonality(f);
+  return nInternal_ > 0 ? sum / nInternal_ : 0.0;
 }
 
 std::vector<double> Mesh::cellNonOrthogonality() const {

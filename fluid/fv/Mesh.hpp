@@ -36,7 +36,6 @@ struct Patch {
 /// Quality summary of a mesh.
 struct MeshQuality {
   double maxNonOrthogonality = 0.0;  ///< largest angle between d and S over internal faces [deg]
-  double meanNonOrthogonality = 0.0; ///< mean of that angle over internal faces [deg]
   double maxSkewness = 0.0;          ///< largest OpenFOAM-style face skewness [-]
   double minVolume = 0.0;            ///< smallest cell volume [m^3]
   double maxVolume = 0.0;            ///< largest cell volume [m^3]
@@ -112,6 +111,8 @@ public:
   Vec3 nonOrthCorrection(int f) const { return faceAreas_[f] - deltaCoeffArea_[f] * delta(f); }
   /// Per-cell non-orthogonality (largest over its internal faces) [deg], computed on each call.
   std::vector<double> cellNonOrthogonality() const;
+  /// Mean over the internal faces of the angle between d and S [deg].
+  double meanNonOrthogonality() const;
   /// Per-cell skewness (largest over its internal faces) [-], computed on each call.
   std::vector<double> cellSkewness() const;
   /// Heap bytes held by the mesh (approximate).
@@ -139,6 +140,7 @@ public:
 private:
   std::vector<int> reverseCuthillMcKee() const; // new-to-old cell order
   double faceNonOrthogonality(int f) const; // angle between d and S of internal face f [deg]
+  double faceOrthogonality(int f) const;    // cosine of that angle [-]
   double faceSkewness(int f) const;         // OpenFOAM-style skewness of internal face f [-]
   void buildTopology(const IndexLists& boundaryFaces, const std::vector<int>& boundaryPatch,
                      const std::vector<std::string>& patchNames);

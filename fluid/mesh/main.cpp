@@ -71,7 +71,7 @@ void printQuality(const fsi::fluid::fv::MeshInput& input, const std::string& nam
               "points %zu\n  non-orthogonality max %.2f deg, mean %.2f deg (worst cell at %.6g %.6g %.6g m)\n"
               "  skewness max %.3f\n  cell volume min %.4g m^3, max %.4g m^3, total %.6g m^3\n",
               name.c_str(), mesh.nCells(), tets, prisms, hexes, pyramids, mesh.nFaces(), mesh.nBoundaryFaces(),
-              mesh.points().size(), q.maxNonOrthogonality, q.meanNonOrthogonality, at.x(), at.y(), at.z(),
+              mesh.points().size(), q.maxNonOrthogonality, mesh.meanNonOrthogonality(), at.x(), at.y(), at.z(),
               q.maxSkewness, q.minVolume, q.maxVolume, q.totalVolume);
 }
 

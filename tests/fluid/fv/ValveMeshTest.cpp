@@ -131,7 +131,7 @@ void report(const Mesh& m, const std::string& what, double seconds) {
   const auto& q = m.quality();
   std::printf("%s: %d cells, %.2f s, max non-orthogonality %.1f deg (mean %.1f), max skewness %.2f, "
               "min volume %.3g m^3\n",
-              what.c_str(), m.nCells(), seconds, q.maxNonOrthogonality, q.meanNonOrthogonality, q.maxSkewness,
+              what.c_str(), m.nCells(), seconds, q.maxNonOrthogonality, m.meanNonOrthogonality(), q.maxSkewness,
               q.minVolume);
 }
 
