@@ -187,7 +187,7 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   s.pressureSolver = c.text("fluid.pressure_solver", "auto", {"auto", "cholmod", "pcg", "amg"});
   s.cholmodMaxCells = static_cast<int>(c.integer("fluid.cholmod_max_cells", 150000, Range::closed(0, 1e9)));
   s.pressureTolerance = c.real("fluid.pressure_tolerance", 1e-8, Range::leftOpen(0.0, 1.0));
-  s.pressureRelativeTolerance = c.real("fluid.pressure_relative_tolerance", 0.05, Range{0.0, 1.0, false, true});
+  s.pressureRelativeTolerance = c.real("fluid.pressure_relative_tolerance", 0.0, Range{0.0, 1.0, false, true});
   s.pressureReuse = c.boolean("fluid.pressure_reuse", true);
   s.pressureMaxIterations = static_cast<int>(c.integer("fluid.pressure_max_iterations", 1000, Range::closed(1, 1e6)));
   s.initialVelocity = vec3(c, "fluid.initial_velocity", Vec3::Zero());

@@ -78,7 +78,7 @@ struct FvSettings {
   std::string pressureSolver = "auto";     ///< "cholmod", "pcg", "amg" or "auto" (cholmod up to cholmodMaxCells, else amg)
   int cholmodMaxCells = 150000;            ///< auto: largest mesh factorised directly
   double pressureTolerance = 1e-8;         ///< PCG relative tolerance
-  double pressureRelativeTolerance = 0.05; ///< pressure solves before the last non-orthogonal corrector stop at this fraction of their initial residual
+  double pressureRelativeTolerance = 0.0;  ///< pressure solves before the last non-orthogonal corrector stop at this fraction of their initial residual (0: at pressureTolerance)
   bool pressureReuse = true;               ///< moving mesh: keep the factor or AMG hierarchy of an earlier matrix while it pays
   int pressureMaxIterations = 1000;        ///< PCG iteration limit
   Vec3 initialVelocity = Vec3::Zero();     ///< initial velocity [m/s]
