@@ -28,12 +28,13 @@ loopback="file://$FSI_SOURCE/config/cyclonedds-loopback.xml"
 invalid="loads-foreign-run,loads-later-step,loads-bodies,loads-nan,kinematics-nan,structure-nan,fluid-nan,fluid-out-of-order"
 
 # The attack works without security: the forged failure ends the run. The run is long enough
-# (0.3 s simulated, several seconds) for the injector to be discovered before it could end.
+# (2 s simulated, about 15 s unless the forgery ends it) for the injector to be discovered before
+# it could end.
 ip netns exec "$ns" "$FSI_BIN/fsi-test-inject" --run-id plain-attack --kind status-failed --seconds 30 > "$work/plain-inject.txt" 2>&1 &
 injector=$!
 sleep 1
 set +e
-in_ns "$FSI_BIN/fsi-run" "$case_dir" --out "$work/plain-attacked" --run-id plain-attack --set time.end=0.3 > "$work/plain-attacked.txt" 2>&1
+in_ns "$FSI_BIN/fsi-run" "$case_dir" --out "$work/plain-attacked" --run-id plain-attack --set time.end=2 > "$work/plain-attacked.txt" 2>&1
 code=$?
 set -e
 kill "$injector" 2> /dev/null || true
