@@ -710,7 +710,8 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
     Eigen::VectorXd rhs = -divStar;
     for (int f = nif; f < m.nFaces(); ++f) rhs[own[f]] += dca[f] * psiFixed[f - nif];
     if (corr > 0) rhs += fvc::nonOrthFlux(m, gpsi, &kflux, nonOrthLimit(psi));
-    // before the last corrector an inexact solve, from which the last solves the whole equation
+    // with pressure_relative_tolerance the solves before the last corrector are inexact; the
+    // last one solves the whole equation from there
     const bool last = corr == settings_.nonOrthCorrectors;
     const SolveStatus st = last || settings_.pressureRelativeTolerance <= 0.0
                                ? pressureSolver_->solve(rhs, psi)
