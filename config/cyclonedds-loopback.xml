@@ -13,9 +13,6 @@
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>60</MaxAutoParticipantIndex>
-      <!-- Announce every second (default 30 s), so that a lost announcement delays discovery by
-           a second, not half a minute. -->
-      <SPDPInterval>1 s</SPDPInterval>
       <Peers>
         <Peer address="127.0.0.1"/>
       </Peers>
