@@ -59,19 +59,18 @@ Eigen::VectorXd IqnIlsAcceleration::next(const Eigen::VectorXd& x, const Eigen::
     q.push_back(u / rest);
     kept.push_back(c);
   }
-  // Drop the oldest columns of the current window once they are not used any more.
-  while (static_cast<int>(current_.size()) > maxColumns_) current_.pop_back();
-
   columnsUsed_ = static_cast<int>(kept.size());
-  if (kept.empty()) return x + w0_ * r;
-
   const int m = static_cast<int>(r.size());
   const int n = static_cast<int>(kept.size());
-  Eigen::MatrixXd V(m, n), W(m, n);
+  Eigen::MatrixXd V(m, n), W(m, n); // copies: `kept` points into current_, trimmed below
   for (int j = 0; j < n; ++j) {
     V.col(j) = kept[j]->v;
     W.col(j) = kept[j]->w;
   }
+  // Drop the oldest columns of the current window once they are not used any more.
+  while (static_cast<int>(current_.size()) > maxColumns_) current_.pop_back();
+  if (n == 0) return x + w0_ * r;
+
   const Eigen::VectorXd c = V.colPivHouseholderQr().solve(-r);
   return xt + W * c;
 }
