@@ -16,15 +16,14 @@ Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux) {
 Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& flux,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const GradField& gradU,
                                      ConvectionScheme scheme) {
-  Eigen::VectorXd src = Eigen::VectorXd::Zero(mesh.nCells());
-  if (scheme == ConvectionScheme::Upwind) return src;
+  if (scheme == ConvectionScheme::Upwind) return Eigen::VectorXd::Zero(mesh.nCells());
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
   const auto& cf = mesh.faceCentres();
   const auto& cc = mesh.cellCentres();
   const bool limited = scheme == ConvectionScheme::LimitedLinearUpwind;
   const int nif = mesh.nInternalFaces();
-  std::vector<double> q(static_cast<std::size_t>(mesh.nFaces()), 0.0); // minus the face's correction flux
+  Eigen::VectorXd q = Eigen::VectorXd::Zero(mesh.nFaces()); // minus the face's correction flux
 #pragma omp parallel for schedule(static) if (nif > 20000)
   for (int f = 0; f < nif; ++f) {
     const double F = flux[f];
@@ -34,9 +33,7 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
     if (limited) corr = std::clamp(corr, std::min(u[c], u[d]) - u[c], std::max(u[c], u[d]) - u[c]);
     q[f] = -(F * corr);
   }
-  sumOverCellFaces<double>(
-      mesh, [&](int f) { return q[f]; }, [&](int c, double sum) { src[c] = sum; });
-  return src;
+  return div(mesh, q);
 }
 
 Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU, const NonOrthLimit& limit) {
@@ -63,10 +60,7 @@ Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::
     }
     q[f] = qf;
   }
-  Eigen::VectorXd s(mesh.nCells());
-  sumOverCellFaces<double>(
-      mesh, [&](int f) { return q[f]; }, [&](int c, double sum) { s[c] = sum; });
-  return s;
+  return div(mesh, q);
 }
 
 } // namespace fsi::fluid::fv::fvc

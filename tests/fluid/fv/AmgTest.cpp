@@ -26,12 +26,18 @@ SparseMatrixRM pressureMatrix(const Mesh& m) {
   return s;
 }
 
+/// Right-hand side of the test solves: a smooth source times the cell volumes.
+Eigen::VectorXd smoothSource(const Mesh& m) {
+  Eigen::VectorXd b(m.nCells());
+  for (int c = 0; c < m.nCells(); ++c) b[c] = m.cellVolumes()[c] * std::sin(3.0 * m.cellCentres()[c].x());
+  return b;
+}
+
 int amgIterations(double h, int threads, Eigen::VectorXd* solution = nullptr) {
   const auto dir = test::scratchDir("amg_" + std::to_string(h));
   const Mesh m = readGmshMesh(test::makePipeMesh(dir / "pipe.msh", 0.5, 2.0, h));
   const SparseMatrixRM a = pressureMatrix(m);
-  Eigen::VectorXd b(m.nCells());
-  for (int c = 0; c < m.nCells(); ++c) b[c] = m.cellVolumes()[c] * std::sin(3.0 * m.cellCentres()[c].x());
+  const Eigen::VectorXd b = smoothSource(m);
   const int saved = omp_get_max_threads();
   omp_set_num_threads(threads);
   const AmgPreconditioner amg(a);
@@ -74,8 +80,7 @@ TEST(FvAmg, ReducedSolveStopsAtItsFraction) {
   const auto dir = test::scratchDir("amg_reduced");
   const Mesh m = readGmshMesh(test::makePipeMesh(dir / "pipe.msh", 0.5, 2.0, 0.1));
   const SparseMatrixRM a = pressureMatrix(m);
-  Eigen::VectorXd b(m.nCells());
-  for (int c = 0; c < m.nCells(); ++c) b[c] = m.cellVolumes()[c] * std::sin(3.0 * m.cellCentres()[c].x());
+  const Eigen::VectorXd b = smoothSource(m);
   PressureSolver solver(PressureSolver::Kind::Amg, 1e-10, 200);
   solver.setMatrix(a);
   Eigen::VectorXd full = Eigen::VectorXd::Zero(m.nCells());
