@@ -8,6 +8,7 @@
 #include "common/checkpoint/CheckpointPart.hpp"
 #include "common/checkpoint/CheckpointStore.hpp"
 #include "common/checkpoint/Crc32.hpp"
+#include "tests/support/ScratchFolder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -16,17 +17,13 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
-#include <unistd.h>
 
 using namespace fsi::common;
 
 namespace {
 
 std::filesystem::path scratch(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsi_checkpoint_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return fsi::test::scratchFolder("fsi_checkpoint_" + name);
 }
 
 template <class F> std::string errorOf(F&& f) {

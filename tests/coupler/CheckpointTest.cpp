@@ -11,21 +11,20 @@
 #include "coupler/local/LocalSolverLink.hpp"
 #include "fluid/FluidModel.hpp"
 #include "structure/StructureModel.hpp"
+#include "tests/support/ScratchFolder.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 using namespace fsi;
 
 namespace {
 
 std::filesystem::path caseDir() {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsi_coupler_checkpoint_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchFolder("fsi_coupler_checkpoint", false);
   std::ofstream(dir / "dp.csv") << "0,0\n0.01,300\n0.1,600\n";
   return dir;
 }

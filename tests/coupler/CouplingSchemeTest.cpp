@@ -7,6 +7,7 @@
 #include "coupler/local/LocalSolverLink.hpp"
 #include "fluid/FluidModel.hpp"
 #include "structure/StructureModel.hpp"
+#include "tests/support/ScratchFolder.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +16,6 @@
 #include <fstream>
 #include <functional>
 #include <limits>
-#include <unistd.h>
 
 using namespace fsi;
 
@@ -27,8 +27,7 @@ const double kClosed = 24.0 * M_PI / 180.0, kOpen = 84.0 * M_PI / 180.0;
 
 /// A lumped bileaflet case with a ramped pressure waveform, written to a temporary folder.
 std::filesystem::path lumpedCase() {
-  const auto dir = std::filesystem::temp_directory_path() / ("fsi_coupling_test_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const auto dir = test::scratchFolder("fsi_coupling_test", false);
   std::ofstream(dir / "dp.csv") << "0,0\n0.01,300\n0.1,600\n";
   return dir;
 }

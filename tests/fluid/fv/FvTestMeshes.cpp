@@ -2,6 +2,7 @@
 
 #include "fluid/fv/GmshReader.hpp"
 #include "fluid/fv/MeshInput.hpp"
+#include "tests/support/ScratchFolder.hpp"
 
 #include <gmsh.h>
 #include <gtest/gtest.h>
@@ -69,29 +70,9 @@ std::string boxName(double x, double y, double z, double lx, double ly, double l
   return "front";
 }
 
-/// The scratch folders of this process, removed at its end when every test passed (kept after a
-/// failure, and with FSI_KEEP_SCRATCH set).
-struct ScratchFolders {
-  std::vector<std::filesystem::path> dirs;
-  ~ScratchFolders() {
-    const ::testing::UnitTest* unit = ::testing::UnitTest::GetInstance();
-    if (std::getenv("FSI_KEEP_SCRATCH") || unit->failed_test_count() > 0) return;
-    std::error_code ignored;
-    for (const auto& d : dirs) std::filesystem::remove_all(d, ignored);
-  }
-};
-
 } // namespace
 
-std::filesystem::path scratchDir(const std::string& name) {
-  // One folder per test process: tests of one executable run in parallel under CTest.
-  static ScratchFolders folders;
-  const auto dir = std::filesystem::temp_directory_path() / ("fsi_fv_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  folders.dirs.push_back(dir);
-  return dir;
-}
+std::filesystem::path scratchDir(const std::string& name) { return fsi::test::scratchFolder("fsi_fv_test_" + name); }
 
 std::filesystem::path makeBoxMesh(const std::filesystem::path& file, BoxCells cells, int nx, int ny, int nz,
                                   double lx, double ly, double lz, double version) {
