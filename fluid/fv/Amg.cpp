@@ -1,6 +1,7 @@
 #include "fluid/fv/Amg.hpp"
 
 #include "common/Error.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -115,7 +116,7 @@ void multiply(const CsrView& a, const Eigen::Ref<const Eigen::VectorXd>& x, Eige
   const double* v = a.values;
   const double* xp = x.data();
   double* yp = y.data();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) s += v[k] * xp[inner[k]];
@@ -244,7 +245,7 @@ void multiplyTransposed(const SparseMatrixRM& a, const Eigen::VectorXd& x, Eigen
   const int* outer = a.outerIndexPtr();
   const int* inner = a.innerIndexPtr();
   const double* v = a.valuePtr();
-  const int requested = n > 20000 ? omp_get_max_threads() : 1;
+  const int requested = n > parallelLoopSize ? omp_get_max_threads() : 1;
   if (static_cast<int>(buffers.size()) < requested) buffers.resize(static_cast<std::size_t>(requested));
   int team = 1; // OpenMP may give fewer threads than requested
 #pragma omp parallel num_threads(requested)
@@ -340,14 +341,14 @@ void AmgPreconditioner::smooth(std::size_t level, const Eigen::VectorXd& b, Eige
   Eigen::VectorXd& r = lev.t;
   const double* id = lev.invDiag.data();
   if (zeroGuess) {
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       d[i] = id[i] * b[i] / theta;
       x[i] = d[i];
     }
   } else {
     multiply(a, x, r);
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       d[i] = id[i] * (b[i] - r[i]) / theta;
       x[i] += d[i];
@@ -357,7 +358,7 @@ void AmgPreconditioner::smooth(std::size_t level, const Eigen::VectorXd& b, Eige
   const double rhoNew = 1.0 / (2.0 * sigma - rho);
   multiply(a, x, r);
   const double c1 = rhoNew * rho, c2 = 2.0 * rhoNew / delta;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) {
     d[i] = c1 * d[i] + c2 * id[i] * (b[i] - r[i]);
     x[i] += d[i];
@@ -376,13 +377,13 @@ void AmgPreconditioner::cycle(std::size_t level, const Eigen::VectorXd& b, Eigen
   if (x.size() != n) x.resize(n);
   smooth(level, b, x, true);
   multiply(a, x, lev.t);
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) lev.t[i] = b[i] - lev.t[i];
   const Level& next = levels_[level + 1];
   multiplyTransposed(next.p, lev.t, next.b, restrictBuffer_);
   cycle(level + 1, next.b, next.x);
   multiply(next.p, next.x, lev.t);
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) x[i] += lev.t[i];
   smooth(level, b, x, false);
 }
@@ -427,11 +428,11 @@ CgResult preconditionedCg(const SparseMatrixRM& a,
   for (int it = 1; it <= maxIterations; ++it) {
     multiply(a, p, q);
     double pq = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : pq) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : pq) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) pq += p[i] * q[i];
     const double alpha = rz / pq;
     rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       x[i] += alpha * p[i];
       r[i] -= alpha * q[i];
@@ -445,11 +446,11 @@ CgResult preconditionedCg(const SparseMatrixRM& a,
     }
     precondition(r, z);
     double rzNew = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rzNew) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : rzNew) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) rzNew += r[i] * z[i];
     const double beta = rzNew / rz;
     rz = rzNew;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) p[i] = z[i] + beta * p[i];
   }
   return res;

@@ -3,6 +3,7 @@
 /// Sums of face contributions over each cell's faces, threaded over the cells.
 
 #include "fluid/fv/Mesh.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <type_traits>
 
@@ -19,7 +20,7 @@ void sumOverCellFaces(const Mesh& mesh, const Value& value, const Store& store) 
   const IndexLists& cf = mesh.cellFaces();
   const auto& own = mesh.owner();
   const int n = mesh.nCells();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int c = 0; c < n; ++c) {
     T sum;
     if constexpr (std::is_same_v<T, double>) sum = 0.0;

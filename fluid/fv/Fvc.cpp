@@ -1,6 +1,7 @@
 #include "fluid/fv/Fvc.hpp"
 
 #include "fluid/fv/FaceSums.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <algorithm>
 
@@ -24,7 +25,7 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
   const bool limited = scheme == ConvectionScheme::LimitedLinearUpwind;
   const int nif = mesh.nInternalFaces();
   Eigen::VectorXd q = Eigen::VectorXd::Zero(mesh.nFaces()); // minus the face's correction flux
-#pragma omp parallel for schedule(static) if (nif > 20000)
+#pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {
     const double F = flux[f];
     const int c = F >= 0.0 ? own[f] : nei[f];
@@ -49,7 +50,7 @@ Eigen::VectorXd nonOrthFlux(const Mesh& mesh, const GradField& cellGrad, Eigen::
   Eigen::VectorXd local;
   Eigen::VectorXd& q = faceFlux ? *faceFlux : local;
   q.setZero(mesh.nFaces());
-#pragma omp parallel for schedule(static) if (nif > 20000)
+#pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
     const Vec3 g = (w[f] * cellGrad.row(a) + (1.0 - w[f]) * cellGrad.row(b)).transpose();

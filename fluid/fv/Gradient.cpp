@@ -2,6 +2,7 @@
 
 #include "common/Error.hpp"
 #include "fluid/fv/FaceSums.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -253,7 +254,7 @@ GradField Gradient::gauss(const Eigen::Ref<const Eigen::VectorXd>& cell, const E
   const auto& w = m.weights();
   const auto& vol = m.cellVolumes();
   std::vector<double> pf(static_cast<std::size_t>(m.nFaces())); // face values
-#pragma omp parallel for schedule(static) if (nif > 20000)
+#pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
     pf[f] = w[f] * cell[a] + (1.0 - w[f]) * cell[b];

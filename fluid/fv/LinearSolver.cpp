@@ -3,6 +3,7 @@
 #include "common/Error.hpp"
 #include "common/Log.hpp"
 #include "fluid/fv/Amg.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
@@ -29,7 +30,7 @@ void multiplyScaled(const CsrView& a, const Eigen::VectorXd& dinv, const Eigen::
   const double* xp = x.data();
   const double* dp = dinv.data();
   double* yp = y.data();
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) {
     double s = 0.0;
     for (int k = outer[i]; k < outer[i + 1]; ++k) s += v[k] * dp[inner[k]] * xp[inner[k]];
@@ -55,7 +56,7 @@ SolveStatus solveBiCGStab(const CsrView& a, const Eigen::Ref<const Eigen::Vector
     const int* outer = a.outer;
     const int* inner = a.inner;
     const double* val = a.values;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       double d = 0.0;
       for (int k = outer[i]; k < outer[i + 1]; ++k)
@@ -65,7 +66,7 @@ SolveStatus solveBiCGStab(const CsrView& a, const Eigen::Ref<const Eigen::Vector
   }
   multiply(a, x, t);
   double rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > parallelLoopSize)
   for (int i = 0; i < n; ++i) {
     r[i] = b[i] - t[i];
     r0[i] = r[i];
@@ -82,7 +83,7 @@ SolveStatus solveBiCGStab(const CsrView& a, const Eigen::Ref<const Eigen::Vector
   int restarts = 0;
   for (int it = 1; it <= maxIterations; ++it) {
     double rhoNew = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rhoNew) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : rhoNew) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) rhoNew += r0[i] * r[i];
     if (std::abs(rhoNew) < 1e-32 * r0sq) { // r0 nearly orthogonal to r: restart with r0 = r
       r0 = r;
@@ -95,25 +96,25 @@ SolveStatus solveBiCGStab(const CsrView& a, const Eigen::Ref<const Eigen::Vector
     }
     const double beta = (rhoNew / rho) * (alpha / omega);
     rho = rhoNew;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) p[i] = r[i] + beta * (p[i] - omega * v[i]);
     multiplyScaled(a, dinv, p, v);
     double r0v = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : r0v) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : r0v) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) r0v += r0[i] * v[i];
     alpha = rho / r0v;
-#pragma omp parallel for schedule(static) if (n > 20000)
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) r[i] -= alpha * v[i]; // s
     multiplyScaled(a, dinv, r, t);
     double ts = 0.0, tt = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : ts, tt) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : ts, tt) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       ts += t[i] * r[i];
       tt += t[i] * t[i];
     }
     omega = tt > 0.0 ? ts / tt : 0.0;
     rr = 0.0;
-#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > 20000)
+#pragma omp parallel for schedule(static) reduction(+ : rr) if (n > parallelLoopSize)
     for (int i = 0; i < n; ++i) {
       x[i] += dinv[i] * (alpha * p[i] + omega * r[i]);
       r[i] -= omega * t[i];

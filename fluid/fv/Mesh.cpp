@@ -1,6 +1,7 @@
 #include "fluid/fv/Mesh.hpp"
 
 #include "common/Error.hpp"
+#include "fluid/fv/Parallel.hpp"
 
 #include <algorithm>
 #include <cassert>
@@ -454,7 +455,7 @@ MeshQuality Mesh::measureQuality() const {
   MeshQuality q;
   // the largest angle is that of the smallest cosine (acos decreases): one acos in all
   double minCos = 1.0, maxSkew = 0.0;
-#pragma omp parallel for schedule(static) reduction(min : minCos) reduction(max : maxSkew) if (nInternal_ > 20000)
+#pragma omp parallel for schedule(static) reduction(min : minCos) reduction(max : maxSkew) if (nInternal_ > parallelLoopSize)
   for (int f = 0; f < nInternal_; ++f) {
     minCos = std::min(minCos, faceOrthogonality(f));
     maxSkew = std::max(maxSkew, faceSkewness(f));
