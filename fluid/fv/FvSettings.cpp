@@ -149,7 +149,7 @@ PressureDifferenceSpec readPressureDifference(const Config& c, const BodySpec& b
 
 std::vector<std::string> numericsKeys() {
   std::vector<std::string> keys;
-  for (const char* k : {"convection", "gradient", "skewness_gradient", "outer_correctors", "non_orthogonal_correctors",
+  for (const char* k : {"convection", "convection_upwind_courant", "gradient", "skewness_gradient", "outer_correctors", "non_orthogonal_correctors",
                         "non_orthogonal_limit", "momentum_tolerance", "momentum_max_iterations", "pressure_solver",
                         "cholmod_max_cells", "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
                         "pressure_max_iterations",
@@ -173,6 +173,14 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   s.convection = conv == "upwind"          ? ConvectionScheme::Upwind
                  : conv == "linear_upwind" ? ConvectionScheme::LinearUpwind
                                            : ConvectionScheme::LimitedLinearUpwind;
+  if (c.has("fluid.convection_upwind_courant")) {
+    const auto co = c.reals("fluid.convection_upwind_courant", std::nullopt, Range::nonNegative(), 2);
+    FSI_CHECK(co[0] < co[1], c.where("fluid.convection_upwind_courant"),
+              " must be two increasing Courant numbers [from, to], not [", co[0], ", ", co[1], "]");
+    FSI_CHECK(s.convection != ConvectionScheme::Upwind, c.where("fluid.convection_upwind_courant"),
+              " blends a higher-order convection scheme, but [fluid] convection = \"upwind\"");
+    s.convectionUpwindCourant = {co[0], co[1]};
+  }
   s.gradient = c.text("fluid.gradient", "least_squares", {"least_squares", "gauss"}) == "gauss"
                    ? GradientScheme::Gauss
                    : GradientScheme::LeastSquares;

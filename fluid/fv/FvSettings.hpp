@@ -5,6 +5,7 @@
 #include "fluid/fv/motion/BodyMotion.hpp"
 #include "fluid/fv/patch/PatchSpec.hpp"
 
+#include <array>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -67,6 +68,8 @@ struct FvSettings {
   std::vector<BodySpec> bodies;            ///< hinged rigid bodies: their wall patches turn with them
   MotionSpec motion;                       ///< how the mesh follows the bodies
   ConvectionScheme convection = ConvectionScheme::LimitedLinearUpwind; ///< convection scheme
+  /// Courant numbers between which the convection correction fades to upwind (both 0: never)
+  std::array<double, 2> convectionUpwindCourant{0.0, 0.0};
   GradientScheme gradient = GradientScheme::LeastSquares; ///< gradient scheme
   SkewnessGradient skewnessGradient = SkewnessGradient::Cell; ///< gradient of the flux's skewness correction
   bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)

@@ -571,9 +571,13 @@ FvMatrix FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::Vec
   const double rho = settings_.density;
   for (int c = 0; c < mesh.nCells(); ++c)
     for (int k = 0; k < 3; ++k) m.source(c, k) -= vol[c] * gradP_(c, k) / rho;
+  const auto [blendFrom, blendTo] = settings_.convectionUpwindCourant;
+  const Eigen::VectorXd blend =
+      blendTo > 0.0 ? fvc::courantBlendWeights(mesh, convFlux, tc.dt, blendFrom, blendTo) : Eigen::VectorXd();
   for (int k = 0; k < 3; ++k) { // one component at a time: one gradient field alive
     const GradField gradU = (*gradient_)(s_.u.col(k), ub_.col(k), outletVelocity);
-    m.source.col(k) += fvc::convectionCorrection(mesh, convFlux, s_.u.col(k), gradU, settings_.convection);
+    m.source.col(k) += fvc::convectionCorrection(mesh, convFlux, s_.u.col(k), gradU, settings_.convection,
+                                                 blend.size() > 0 ? &blend : nullptr);
     if (settings_.nonOrthCorrectors > 0) {
       const Eigen::VectorXd uk = s_.u.col(k);
       m.source.col(k) += fvc::laplacianCorrection(mesh, nu_, gradU, nonOrthLimit(uk));

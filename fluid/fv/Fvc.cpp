@@ -4,6 +4,8 @@
 #include "fluid/fv/Parallel.hpp"
 
 #include <algorithm>
+#include <cassert>
+#include <cmath>
 
 namespace fsi::fluid::fv::fvc {
 
@@ -16,7 +18,7 @@ Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux) {
 
 Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& flux,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const GradField& gradU,
-                                     ConvectionScheme scheme) {
+                                     ConvectionScheme scheme, const Eigen::VectorXd* faceWeights) {
   if (scheme == ConvectionScheme::Upwind) return Eigen::VectorXd::Zero(mesh.nCells());
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
@@ -32,9 +34,31 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
     const int d = F >= 0.0 ? nei[f] : own[f];
     double corr = gradU.row(c).dot((cf[f] - cc[c]).transpose());
     if (limited) corr = std::clamp(corr, std::min(u[c], u[d]) - u[c], std::max(u[c], u[d]) - u[c]);
-    q[f] = -(F * corr);
+    q[f] = -(F * corr) * (faceWeights ? (*faceWeights)[f] : 1.0);
   }
   return div(mesh, q);
+}
+
+Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to) {
+  assert(0.0 <= from && from < to);
+  const auto& own = mesh.owner();
+  const auto& nei = mesh.neighbour();
+  const auto& vol = mesh.cellVolumes();
+  const int nif = mesh.nInternalFaces();
+  Eigen::VectorXd courant = Eigen::VectorXd::Zero(mesh.nCells());
+  for (int f = 0; f < mesh.nFaces(); ++f) {
+    const double a = 0.5 * std::abs(flux[f]) * dt;
+    courant[own[f]] += a;
+    if (f < nif) courant[nei[f]] += a;
+  }
+  for (int c = 0; c < mesh.nCells(); ++c) courant[c] /= vol[c];
+  Eigen::VectorXd w = Eigen::VectorXd::Ones(mesh.nFaces());
+#pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
+  for (int f = 0; f < nif; ++f) {
+    const double co = std::max(courant[own[f]], courant[nei[f]]);
+    w[f] = std::clamp((to - co) / (to - from), 0.0, 1.0);
+  }
+  return w;
 }
 
 Eigen::VectorXd laplacianCorrection(const Mesh& mesh, double gamma, const GradField& gradU, const NonOrthLimit& limit) {

@@ -16,9 +16,15 @@ Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux);
 
 /// Deferred correction of the convection term of one velocity component u (cell values, cell
 /// gradient gradU) for a higher-order scheme: the source to add to an upwind fvm::div of the same flux.
+/// `faceWeights` (per face, in [0, 1]; null: 1 everywhere) scales each internal face's correction.
 Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& flux,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const GradField& gradU,
-                                     ConvectionScheme scheme);
+                                     ConvectionScheme scheme, const Eigen::VectorXd* faceWeights = nullptr);
+/// Weights of the convection correction blended by the Courant number (OpenFOAM's CoBlended): on
+/// each internal face 1 where the larger Courant number of its two cells, 0.5 sum|flux| dt / V, is
+/// at most `from`, 0 where it is at least `to` (upwind there), linear in between. `flux`: the
+/// convecting volume flux [m^3/s], relative to the mesh; dt [s]; 0 <= from < to.
+Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to);
 /// Limit on an explicit non-orthogonal correction (OpenFOAM's `limited` laplacian schemes): on
 /// each face it is at most `ratio` times the orthogonal part |S|^2/(d.S) |x_N - x_P| of the cell
 /// values `values`; ratio = psi / (1 - psi) for OpenFOAM's coefficient psi.

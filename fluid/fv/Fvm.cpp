@@ -5,11 +5,11 @@
 
 namespace fsi::fluid::fv {
 
-TimeCoefficients TimeCoefficients::euler(double dt) { return {1.0 / dt, -1.0 / dt, 0.0}; }
+TimeCoefficients TimeCoefficients::euler(double dt) { return {1.0 / dt, -1.0 / dt, 0.0, dt}; }
 
 TimeCoefficients TimeCoefficients::bdf2(double dt, double dtOld) {
   const double r = dt / dtOld;
-  return {(1.0 + 2.0 * r) / ((1.0 + r) * dt), -(1.0 + r) / dt, r * r / ((1.0 + r) * dt)};
+  return {(1.0 + 2.0 * r) / ((1.0 + r) * dt), -(1.0 + r) / dt, r * r / ((1.0 + r) * dt), dt};
 }
 
 namespace fvm {

@@ -16,6 +16,7 @@ struct TimeCoefficients {
   double c0 = 0.0; ///< coefficient of the new level [1/s]
   double c1 = 0.0; ///< coefficient of the old level [1/s]
   double c2 = 0.0; ///< coefficient of the old-old level [1/s]
+  double dt = 0.0; ///< the step [s]
   /// Implicit Euler for step dt [s].
   static TimeCoefficients euler(double dt);
   /// Variable-step BDF2 for step dt after a step dtOld [s].

@@ -3,6 +3,7 @@ add_executable(test_fluid_fv
   AddedInertiaTest.cpp
   AmgTest.cpp
   CheckpointTest.cpp
+  ConvectionBlendTest.cpp
   FvTestMeshes.cpp
   GeometricConservationTest.cpp
   GradientTest.cpp

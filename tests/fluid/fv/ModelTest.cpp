@@ -341,3 +341,21 @@ TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
   EXPECT_TRUE(std::isfinite(taken.loads.at(0).momentPressure));
   EXPECT_NE(taken.loads.at(0).momentPressure, 0.0);
 }
+
+TEST(FvModel, ConvectionUpwindCourantIsTwoIncreasingNumbersForAHigherOrderScheme) {
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_blend");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  auto withKeys = [](const std::string& keys) {
+    std::string text = channelCase("mesh.msh");
+    text.insert(text.find("model = \"fv\"\n") + 13, keys);
+    return text;
+  };
+  EXPECT_EQ(errorOf(withKeys("convection_upwind_courant = [5.0, 10.0]\n"), dir), "");
+  const std::string reversed = errorOf(withKeys("convection_upwind_courant = [10.0, 5.0]\n"), dir);
+  EXPECT_NE(reversed.find("convection_upwind_courant"), std::string::npos) << reversed;
+  EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
+  const std::string one = errorOf(withKeys("convection_upwind_courant = [5.0]\n"), dir);
+  EXPECT_NE(one.find("convection_upwind_courant"), std::string::npos) << one;
+  const std::string upwind = errorOf(withKeys("convection = \"upwind\"\nconvection_upwind_courant = [1.0, 2.0]\n"), dir);
+  EXPECT_NE(upwind.find("convection = \"upwind\""), std::string::npos) << upwind;
+}
