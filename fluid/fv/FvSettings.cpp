@@ -149,10 +149,10 @@ PressureDifferenceSpec readPressureDifference(const Config& c, const BodySpec& b
 
 std::vector<std::string> numericsKeys() {
   std::vector<std::string> keys;
-  for (const char* k : {"convection", "convection_upwind_courant", "gradient", "skewness_gradient", "outer_correctors", "non_orthogonal_correctors",
-                        "non_orthogonal_limit", "momentum_tolerance", "momentum_max_iterations", "pressure_solver",
-                        "cholmod_max_cells", "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
-                        "pressure_max_iterations",
+  for (const char* k : {"convection", "convection_upwind_courant", "gradient", "skewness_gradient", "outer_correctors",
+                        "non_orthogonal_correctors", "non_orthogonal_limit", "momentum_tolerance",
+                        "momentum_max_iterations", "pressure_solver", "cholmod_max_cells", "pressure_tolerance",
+                        "pressure_relative_tolerance", "pressure_reuse", "pressure_max_iterations",
                         "remesh.max_non_orthogonality", "remesh.max_skewness", "remesh.min_volume_ratio"})
     keys.push_back(std::string("fluid.") + k);
   return keys;
