@@ -746,24 +746,16 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
 void FvSolver::endStep(double dt, StepReport& rep) {
   const Mesh& m = *mesh_;
   const int n = m.nCells();
-  const int nif = m.nInternalFaces();
-  const auto& own = m.owner();
-  const auto& nei = m.neighbour();
   const double t1 = s_.time + dt;
   s_.rhieChowOld = s_.rhieChow;
   s_.rhieChow = s_.phi - velocityFlux(s_.u);
   // diagnostics
   const Eigen::VectorXd divPhi = fvc::div(m, s_.phi);
-  Eigen::VectorXd sumAbs = Eigen::VectorXd::Zero(n);
-  const bool hasMeshFlux = meshPhi_.size() > 0;
-  for (int f = 0; f < m.nFaces(); ++f) {
-    const double a = std::abs(s_.phi[f] - (hasMeshFlux ? meshPhi_[f] : 0.0));
-    sumAbs[own[f]] += a;
-    if (f < nif) sumAbs[nei[f]] += a;
-  }
+  const Eigen::VectorXd courants =
+      fvc::courantNumbers(m, meshPhi_.size() > 0 ? Eigen::VectorXd(s_.phi - meshPhi_) : s_.phi, dt);
   for (int c = 0; c < n; ++c) {
     const double v = m.cellVolumes()[c];
-    const double courant = 0.5 * sumAbs[c] * dt / v;
+    const double courant = courants[c];
     if (std::isnan(courant) ? !std::isnan(rep.courant) : courant > rep.courant) { // the first NaN cell wins
       rep.courant = courant;
       rep.courantAt = m.cellCentres()[c];

@@ -39,19 +39,27 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
   return div(mesh, q);
 }
 
+Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, double dt) {
+  const auto& own = mesh.owner();
+  const auto& nei = mesh.neighbour();
+  const int nif = mesh.nInternalFaces();
+  Eigen::VectorXd sumAbs = Eigen::VectorXd::Zero(mesh.nCells());
+  for (int f = 0; f < mesh.nFaces(); ++f) {
+    const double a = std::abs(flux[f]);
+    sumAbs[own[f]] += a;
+    if (f < nif) sumAbs[nei[f]] += a;
+  }
+  Eigen::VectorXd courant(mesh.nCells());
+  for (int c = 0; c < mesh.nCells(); ++c) courant[c] = 0.5 * sumAbs[c] * dt / mesh.cellVolumes()[c];
+  return courant;
+}
+
 Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to) {
   assert(0.0 <= from && from < to);
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
-  const auto& vol = mesh.cellVolumes();
   const int nif = mesh.nInternalFaces();
-  Eigen::VectorXd courant = Eigen::VectorXd::Zero(mesh.nCells());
-  for (int f = 0; f < mesh.nFaces(); ++f) {
-    const double a = 0.5 * std::abs(flux[f]) * dt;
-    courant[own[f]] += a;
-    if (f < nif) courant[nei[f]] += a;
-  }
-  for (int c = 0; c < mesh.nCells(); ++c) courant[c] /= vol[c];
+  const Eigen::VectorXd courant = courantNumbers(mesh, flux, dt);
   Eigen::VectorXd w = Eigen::VectorXd::Ones(mesh.nFaces());
 #pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {

@@ -20,6 +20,9 @@ Eigen::VectorXd div(const Mesh& mesh, const Eigen::VectorXd& faceFlux);
 Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& flux,
                                      const Eigen::Ref<const Eigen::VectorXd>& u, const GradField& gradU,
                                      ConvectionScheme scheme, const Eigen::VectorXd* faceWeights = nullptr);
+/// Courant number of every cell, 0.5 sum|flux| dt / V, for the volume flux `flux` [m^3/s]
+/// relative to the mesh over a step dt [s].
+Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, double dt);
 /// Weights of the convection correction blended by the Courant number (OpenFOAM's CoBlended): on
 /// each internal face 1 where the larger Courant number of its two cells, 0.5 sum|flux| dt / V, is
 /// at most `from`, 0 where it is at least `to` (upwind there), linear in between. `flux`: the
