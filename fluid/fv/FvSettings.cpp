@@ -145,15 +145,24 @@ PressureDifferenceSpec readPressureDifference(const Config& c, const BodySpec& b
   return d;
 }
 
+/// [from, to] of a Courant-number blend: two increasing non-negative numbers.
+std::array<double, 2> courantRange(const Config& c, const std::string& key) {
+  const auto co = c.reals(key, std::nullopt, Range::nonNegative(), 2);
+  FSI_CHECK(co[0] < co[1], c.where(key), " must be two increasing Courant numbers [from, to], not [", co[0], ", ",
+            co[1], "]");
+  return {co[0], co[1]};
+}
+
 } // namespace
 
 std::vector<std::string> numericsKeys() {
   std::vector<std::string> keys;
-  for (const char* k : {"convection", "convection_upwind_courant", "gradient", "skewness_gradient", "outer_correctors",
-                        "non_orthogonal_correctors", "non_orthogonal_limit", "momentum_tolerance",
-                        "momentum_max_iterations", "pressure_solver", "cholmod_max_cells", "pressure_tolerance",
-                        "pressure_relative_tolerance", "pressure_reuse", "pressure_max_iterations",
-                        "remesh.max_non_orthogonality", "remesh.max_skewness", "remesh.min_volume_ratio"})
+  for (const char* k : {"convection", "convection_upwind_courant", "rhie_chow_carry_courant", "gradient",
+                        "skewness_gradient", "outer_correctors", "non_orthogonal_correctors", "non_orthogonal_limit",
+                        "momentum_tolerance", "momentum_max_iterations", "pressure_solver", "cholmod_max_cells",
+                        "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
+                        "pressure_max_iterations", "remesh.max_non_orthogonality", "remesh.max_skewness",
+                        "remesh.min_volume_ratio"})
     keys.push_back(std::string("fluid.") + k);
   return keys;
 }
@@ -174,13 +183,12 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
                  : conv == "linear_upwind" ? ConvectionScheme::LinearUpwind
                                            : ConvectionScheme::LimitedLinearUpwind;
   if (c.has("fluid.convection_upwind_courant")) {
-    const auto co = c.reals("fluid.convection_upwind_courant", std::nullopt, Range::nonNegative(), 2);
-    FSI_CHECK(co[0] < co[1], c.where("fluid.convection_upwind_courant"),
-              " must be two increasing Courant numbers [from, to], not [", co[0], ", ", co[1], "]");
+    s.convectionUpwindCourant = courantRange(c, "fluid.convection_upwind_courant");
     FSI_CHECK(s.convection != ConvectionScheme::Upwind, c.where("fluid.convection_upwind_courant"),
               " blends a higher-order convection scheme, but [fluid] convection = \"upwind\"");
-    s.convectionUpwindCourant = {co[0], co[1]};
   }
+  if (c.has("fluid.rhie_chow_carry_courant"))
+    s.rhieChowCarryCourant = courantRange(c, "fluid.rhie_chow_carry_courant");
   s.gradient = c.text("fluid.gradient", "least_squares", {"least_squares", "gauss"}) == "gauss"
                    ? GradientScheme::Gauss
                    : GradientScheme::LeastSquares;

@@ -70,6 +70,8 @@ struct FvSettings {
   ConvectionScheme convection = ConvectionScheme::LimitedLinearUpwind; ///< convection scheme
   /// Courant numbers between which the convection correction fades to upwind (both 0: never)
   std::array<double, 2> convectionUpwindCourant{0.0, 0.0};
+  /// Courant numbers between which the carried-over Rhie-Chow flux fades out (both 0: never)
+  std::array<double, 2> rhieChowCarryCourant{0.0, 0.0};
   GradientScheme gradient = GradientScheme::LeastSquares; ///< gradient scheme
   SkewnessGradient skewnessGradient = SkewnessGradient::Cell; ///< gradient of the flux's skewness correction
   bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)

@@ -494,7 +494,7 @@ StepReport FvSolver::step(double dt) {
   for (int outer = 0; outer < settings_.outerCorrectors; ++outer) {
     if (outer > 0) convFlux = meshPhi_.size() > 0 ? Eigen::VectorXd(s_.phi - meshPhi_) : s_.phi;
     const Eigen::VectorXd momentumDiag = predictMomentum(tc, convFlux, t1, rep);
-    correctPressure(tc, momentumDiag, t1, rep);
+    correctPressure(tc, convFlux, momentumDiag, t1, rep);
   }
   endStep(dt, rep);
   return rep;
@@ -642,7 +642,8 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   return phi;
 }
 
-Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& momentumDiag) const {
+Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                                        const Eigen::VectorXd& momentumDiag) const {
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();
   const auto& own = m.owner();
@@ -664,12 +665,20 @@ Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen:
   const Eigen::VectorXd& p = s_.p;
   const Eigen::VectorXd& e = s_.rhieChow;
   const Eigen::VectorXd& eOld = s_.rhieChowOld;
+  // Where the Courant number is high the carried flux can grow from step to step (the coarse
+  // sjm27_3d, strong coupling at dt = 0.16 ms): rhie_chow_carry_courant fades it out there.
+  const auto [carryFrom, carryTo] = settings_.rhieChowCarryCourant;
+  const Eigen::VectorXd carry =
+      carryTo > 0.0 ? fvc::courantBlendWeights(m, convFlux, tc.dt, carryFrom, carryTo) : Eigen::VectorXd();
+  const auto carried = [&](int f, double beta) {
+    return (carry.size() > 0 ? carry[f] : 1.0) * beta * (c1 * e[f] + c2 * eOld[f]);
+  };
 #pragma omp parallel for schedule(static)
   for (int f = 0; f < nif; ++f) {
     const int a = own[f], b = nei[f];
     const Vec3 gbar = (w[f] * gradP_.row(a) + (1.0 - w[f]) * gradP_.row(b)).transpose();
     const double beta = 1.0 / (1.0 + tau * (w[f] * rate[a] + (1.0 - w[f]) * rate[b]));
-    phi[f] += k * dca[f] * (gbar.dot(m.delta(f)) - (p[b] - p[a])) + beta * (c1 * e[f] + c2 * eOld[f]);
+    phi[f] += k * dca[f] * (gbar.dot(m.delta(f)) - (p[b] - p[a])) + carried(f, beta);
   }
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     const Patch& pa = m.patches()[pi];
@@ -678,15 +687,14 @@ Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen:
       const int bf = f - nif;
       const int c = own[f];
       const double beta = 1.0 / (1.0 + tau * rate[c]);
-      phi[f] += k * dca[f] * (gradP_.row(c).dot(m.delta(f).transpose()) - (pb_[bf] - p[c])) +
-                beta * (c1 * e[f] + c2 * eOld[f]);
+      phi[f] += k * dca[f] * (gradP_.row(c).dot(m.delta(f).transpose()) - (pb_[bf] - p[c])) + carried(f, beta);
     }
   }
   return phi;
 }
 
-void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& momentumDiag, double t1,
-                               StepReport& rep) {
+void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                               const Eigen::VectorXd& momentumDiag, double t1, StepReport& rep) {
   // pressure correction psi = tau p' / rho
   const Mesh& m = *mesh_;
   const int n = m.nCells();
@@ -695,7 +703,7 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
   const auto& nei = m.neighbour();
   const auto& dca = m.deltaCoeffArea();
   const double tau = 1.0 / tc.c0;
-  const Eigen::VectorXd phiStar = predictedFlux(tc, momentumDiag);
+  const Eigen::VectorXd phiStar = predictedFlux(tc, convFlux, momentumDiag);
   const Eigen::VectorXd divStar = fvc::div(m, phiStar);
   Eigen::VectorXd psi = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd psiB = Eigen::VectorXd::Zero(m.nBoundaryFaces());

@@ -218,8 +218,10 @@ private:
   Eigen::VectorXd predictMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, double t1,
                                   StepReport& rep);
   FvMatrix assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux) const;
-  /// Pressure correction: makes the face fluxes divergence-free, corrects u and p.
-  void correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& momentumDiag, double t1, StepReport& rep);
+  /// Pressure correction: makes the face fluxes divergence-free, corrects u and p; `convFlux` is
+  /// the step's convecting flux relative to the mesh (its Courant numbers blend the carried flux).
+  void correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                       const Eigen::VectorXd& momentumDiag, double t1, StepReport& rep);
   /// Carries the Rhie-Chow flux over, closes the step and fills the diagnostics.
   void endStep(double dt, StepReport& rep);
   /// Flux of a cell velocity field through every face: linear interpolation corrected to the face
@@ -233,8 +235,10 @@ private:
   /// (borrowed) from FvSettings::nonOrthLimit (none at 1).
   fvc::NonOrthLimit nonOrthLimit(const Eigen::VectorXd& values) const;
   /// Rhie-Chow flux of the predicted velocity; `momentumDiag` is the diagonal of the momentum
-  /// matrix (its part without the time term weights the carried-over Rhie-Chow flux).
-  Eigen::VectorXd predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& momentumDiag) const;
+  /// matrix (its part without the time term weights the carried-over Rhie-Chow flux, which
+  /// FvSettings::rhieChowCarryCourant fades out by the Courant numbers of `convFlux`).
+  Eigen::VectorXd predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                                const Eigen::VectorXd& momentumDiag) const;
   void removeEmptyComponent(VectorField& u) const;
   bool moving() const { return !s_.volume.empty(); }
 

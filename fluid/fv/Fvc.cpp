@@ -40,17 +40,15 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
 }
 
 Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, double dt) {
-  const auto& own = mesh.owner();
-  const auto& nei = mesh.neighbour();
-  const int nif = mesh.nInternalFaces();
-  Eigen::VectorXd sumAbs = Eigen::VectorXd::Zero(mesh.nCells());
-  for (int f = 0; f < mesh.nFaces(); ++f) {
-    const double a = std::abs(flux[f]);
-    sumAbs[own[f]] += a;
-    if (f < nif) sumAbs[nei[f]] += a;
+  const IndexLists& cellFaces = mesh.cellFaces(); // each cell's faces in face order
+  const int n = mesh.nCells();
+  Eigen::VectorXd courant(n);
+#pragma omp parallel for schedule(static) if (n > parallelLoopSize)
+  for (int c = 0; c < n; ++c) {
+    double sumAbs = 0.0;
+    for (int f : cellFaces[c]) sumAbs += std::abs(flux[f]);
+    courant[c] = 0.5 * sumAbs * dt / mesh.cellVolumes()[c];
   }
-  Eigen::VectorXd courant(mesh.nCells());
-  for (int c = 0; c < mesh.nCells(); ++c) courant[c] = 0.5 * sumAbs[c] * dt / mesh.cellVolumes()[c];
   return courant;
 }
 
@@ -60,12 +58,13 @@ Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flu
   const auto& nei = mesh.neighbour();
   const int nif = mesh.nInternalFaces();
   const Eigen::VectorXd courant = courantNumbers(mesh, flux, dt);
-  Eigen::VectorXd w = Eigen::VectorXd::Ones(mesh.nFaces());
+  Eigen::VectorXd w(mesh.nFaces());
 #pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {
     const double co = std::max(courant[own[f]], courant[nei[f]]);
     w[f] = std::clamp((to - co) / (to - from), 0.0, 1.0);
   }
+  for (int f = nif; f < mesh.nFaces(); ++f) w[f] = std::clamp((to - courant[own[f]]) / (to - from), 0.0, 1.0);
   return w;
 }
 

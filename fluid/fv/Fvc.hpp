@@ -23,9 +23,9 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
 /// Courant number of every cell, 0.5 sum|flux| dt / V, for the volume flux `flux` [m^3/s]
 /// relative to the mesh over a step dt [s].
 Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, double dt);
-/// Weights of the convection correction blended by the Courant number (OpenFOAM's CoBlended): on
-/// each internal face 1 where the larger Courant number of its two cells, 0.5 sum|flux| dt / V, is
-/// at most `from`, 0 where it is at least `to` (upwind there), linear in between. `flux`: the
+/// Weights of an explicit face term blended out by the Courant number (OpenFOAM's CoBlended): on
+/// each face 1 where the larger Courant number of its cells (a boundary face: its owner's),
+/// 0.5 sum|flux| dt / V, is at most `from`, 0 where it is at least `to`, linear in between. `flux`: the
 /// convecting volume flux [m^3/s], relative to the mesh; dt [s]; 0 <= from < to.
 Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to);
 /// Limit on an explicit non-orthogonal correction (OpenFOAM's `limited` laplacian schemes): on

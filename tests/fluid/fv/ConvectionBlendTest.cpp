@@ -1,4 +1,5 @@
-// The convection correction blended to upwind by the Courant number (fvc::courantBlendWeights).
+// Explicit face terms blended out by the Courant number (fvc::courantBlendWeights): the convection
+// correction to upwind, the carried-over Rhie-Chow flux.
 #include "FvTestMeshes.hpp"
 
 #include "fluid/fv/Fvc.hpp"
@@ -25,6 +26,14 @@ struct UniformBox {
         flux(mesh.nFaces()), h(1.0 / n) {
     for (int f = 0; f < mesh.nFaces(); ++f) flux[f] = mesh.faceAreas()[f].x(); // U = 1 m/s
   }
+  /// Doubles the flux through every face of cell 0, the inlet corner: at dt = 1.2 h its Courant
+  /// number is 0.5 (2 + 2) h^2 dt / h^3 = 2.4, its downstream neighbour's 1.8, the others' 1.2.
+  void doubleCornerFlux() {
+    const auto& own = mesh.owner();
+    const auto& nei = mesh.neighbour();
+    for (int f = 0; f < mesh.nFaces(); ++f)
+      if (own[f] == 0 || (f < mesh.nInternalFaces() && nei[f] == 0)) flux[f] *= 2.0;
+  }
 };
 
 } // namespace
@@ -42,16 +51,12 @@ TEST(FvConvectionBlend, WeightsFollowTheCourantNumber) {
 
 TEST(FvConvectionBlend, AFaceTakesTheLargerCourantNumberOfItsCells) {
   UniformBox box(6);
-  // double the flux through the faces of the corner cell at the inlet: its Courant number is
-  // 0.5 (2 + 2) h^2 dt / h^3 = 2 U dt / h = 2.4, its downstream neighbour's 0.5 (2 + 1) U dt / h
-  // = 1.8, the others' 1.2; with the blend from 2 to 4 only the corner cell's faces are weighted
+  box.doubleCornerFlux(); // with the blend from 2 to 4 only the corner cell's faces are weighted
   const int cell = 0;
   const double dt = 1.2 * box.h;
   const auto& own = box.mesh.owner();
   const auto& nei = box.mesh.neighbour();
   const int nif = box.mesh.nInternalFaces();
-  for (int f = 0; f < box.mesh.nFaces(); ++f)
-    if (own[f] == cell || (f < nif && nei[f] == cell)) box.flux[f] *= 2.0;
   ASSERT_LT(box.mesh.cellCentres()[cell].x(), box.h);
   const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.flux, dt, 2.0, 4.0);
   int weighted = 0;
@@ -61,6 +66,22 @@ TEST(FvConvectionBlend, AFaceTakesTheLargerCourantNumberOfItsCells) {
     weighted += touches;
   }
   EXPECT_EQ(weighted, 3); // a corner cell has three internal faces
+}
+
+TEST(FvConvectionBlend, ABoundaryFaceTakesItsOwnersCourantNumber) {
+  UniformBox box(6);
+  box.doubleCornerFlux(); // the corner's boundary faces weigh 0.8 from 2 to 4, every other one 1
+  const int cell = 0;
+  const double dt = 1.2 * box.h;
+  const auto& own = box.mesh.owner();
+  const int nif = box.mesh.nInternalFaces();
+  const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.flux, dt, 2.0, 4.0);
+  int weighted = 0;
+  for (int f = nif; f < box.mesh.nFaces(); ++f) {
+    EXPECT_NEAR(w[f], own[f] == cell ? 0.8 : 1.0, 1e-12) << f;
+    weighted += own[f] == cell;
+  }
+  EXPECT_EQ(weighted, 3); // and three boundary faces
 }
 
 TEST(FvConvectionBlend, WeightsScaleTheCorrectionFaceByFace) {

@@ -31,6 +31,13 @@ std::string channelCase(const std::string& mesh, const std::string& extra = "") 
          extra;
 }
 
+/// The channel case with `keys` added to its [fluid] table.
+std::string channelCaseWith(const std::string& keys) {
+  std::string text = channelCase("mesh.msh");
+  text.insert(text.find("model = \"fv\"\n") + 13, keys);
+  return text;
+}
+
 std::string errorOf(const std::string& text, const std::filesystem::path& dir) {
   try {
     const Config c = Config::fromString(text, dir / "case.toml");
@@ -342,20 +349,57 @@ TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
   EXPECT_NE(taken.loads.at(0).momentPressure, 0.0);
 }
 
+TEST(FvModel, RhieChowCarryCourantIsTwoIncreasingNumbers) {
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_carry");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  EXPECT_EQ(errorOf(channelCaseWith("rhie_chow_carry_courant = [5.0, 10.0]\n"), dir), "");
+  EXPECT_EQ(errorOf(channelCaseWith("convection = \"upwind\"\nrhie_chow_carry_courant = [5.0, 10.0]\n"), dir), "");
+  const std::string reversed = errorOf(channelCaseWith("rhie_chow_carry_courant = [10.0, 5.0]\n"), dir);
+  EXPECT_NE(reversed.find("rhie_chow_carry_courant"), std::string::npos) << reversed;
+  EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
+  const std::string negative = errorOf(channelCaseWith("rhie_chow_carry_courant = [-1.0, 5.0]\n"), dir);
+  EXPECT_NE(negative.find("rhie_chow_carry_courant"), std::string::npos) << negative;
+  const std::string three = errorOf(channelCaseWith("rhie_chow_carry_courant = [1.0, 2.0, 3.0]\n"), dir);
+  EXPECT_NE(three.find("rhie_chow_carry_courant"), std::string::npos) << three;
+}
+
+TEST(FvModel, RhieChowCarryCourantActsOnlyAboveItsFrom) {
+  // Developing channel flow on tetrahedra, Courant numbers up to 10.5: a blend from Courant 50
+  // leaves every step bit for bit as without the key; a blend that ends below the flow's Courant
+  // numbers takes the carried-over Rhie-Chow flux out everywhere and changes the loads.
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_carry_run");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Tetrahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  auto run = [&](const std::string& keys) {
+    const Config c = Config::fromString(channelCaseWith(keys), dir / "case.toml");
+    auto model = makeFvFluidModel(c, {});
+    FluidResult r;
+    for (int i = 0; i < 6; ++i) {
+      model->saveState();
+      r = model->advance(0.05 * i, 0.05, {{"plate", 0.0, 0.0, 0.0, false}});
+      model->accept(0.05 * (i + 1));
+    }
+    return r;
+  };
+  const FluidResult plain = run("");
+  const FluidResult above = run("rhie_chow_carry_courant = [50.0, 100.0]\n");
+  const FluidResult everywhere = run("rhie_chow_carry_courant = [0.0, 1e-9]\n");
+  ASSERT_EQ(plain.loads.size(), 1u);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(above.loads[0].force[k], plain.loads[0].force[k]);
+  EXPECT_EQ(above.pressureDrop, plain.pressureDrop);
+  EXPECT_NE(everywhere.pressureDrop, plain.pressureDrop);
+  EXPECT_NE(everywhere.loads[0].force[1], plain.loads[0].force[1]);
+}
+
 TEST(FvModel, ConvectionUpwindCourantIsTwoIncreasingNumbersForAHigherOrderScheme) {
   const auto dir = fsi::fluid::fv::test::scratchDir("model_blend");
   fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
-  auto withKeys = [](const std::string& keys) {
-    std::string text = channelCase("mesh.msh");
-    text.insert(text.find("model = \"fv\"\n") + 13, keys);
-    return text;
-  };
-  EXPECT_EQ(errorOf(withKeys("convection_upwind_courant = [5.0, 10.0]\n"), dir), "");
-  const std::string reversed = errorOf(withKeys("convection_upwind_courant = [10.0, 5.0]\n"), dir);
+  EXPECT_EQ(errorOf(channelCaseWith("convection_upwind_courant = [5.0, 10.0]\n"), dir), "");
+  const std::string reversed = errorOf(channelCaseWith("convection_upwind_courant = [10.0, 5.0]\n"), dir);
   EXPECT_NE(reversed.find("convection_upwind_courant"), std::string::npos) << reversed;
   EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
-  const std::string one = errorOf(withKeys("convection_upwind_courant = [5.0]\n"), dir);
+  const std::string one = errorOf(channelCaseWith("convection_upwind_courant = [5.0]\n"), dir);
   EXPECT_NE(one.find("convection_upwind_courant"), std::string::npos) << one;
-  const std::string upwind = errorOf(withKeys("convection = \"upwind\"\nconvection_upwind_courant = [1.0, 2.0]\n"), dir);
+  const std::string upwind =
+      errorOf(channelCaseWith("convection = \"upwind\"\nconvection_upwind_courant = [1.0, 2.0]\n"), dir);
   EXPECT_NE(upwind.find("convection = \"upwind\""), std::string::npos) << upwind;
 }
