@@ -492,7 +492,7 @@ StepReport FvSolver::step(double dt) {
   // p, of the time or of the geometry updates them.
   StepReport rep;
   for (int outer = 0; outer < settings_.outerCorrectors; ++outer) {
-    if (outer > 0) convFlux = meshPhi_.size() > 0 ? Eigen::VectorXd(s_.phi - meshPhi_) : s_.phi;
+    if (outer > 0) convFlux = relativeFlux();
     const Eigen::VectorXd momentumDiag = predictMomentum(tc, convFlux, t1, rep);
     correctPressure(tc, convFlux, momentumDiag, t1, rep);
   }
@@ -759,8 +759,7 @@ void FvSolver::endStep(double dt, StepReport& rep) {
   s_.rhieChow = s_.phi - velocityFlux(s_.u);
   // diagnostics
   const Eigen::VectorXd divPhi = fvc::div(m, s_.phi);
-  const Eigen::VectorXd courants =
-      fvc::courantNumbers(m, meshPhi_.size() > 0 ? Eigen::VectorXd(s_.phi - meshPhi_) : s_.phi, dt);
+  const Eigen::VectorXd courants = fvc::courantNumbers(m, relativeFlux(), dt);
   for (int c = 0; c < n; ++c) {
     const double v = m.cellVolumes()[c];
     const double courant = courants[c];

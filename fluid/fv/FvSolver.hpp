@@ -241,6 +241,8 @@ private:
                                 const Eigen::VectorXd& momentumDiag) const;
   void removeEmptyComponent(VectorField& u) const;
   bool moving() const { return !s_.volume.empty(); }
+  /// The face fluxes relative to the mesh, phi - meshPhi (phi on a mesh at rest).
+  Eigen::VectorXd relativeFlux() const { return meshPhi_.size() > 0 ? Eigen::VectorXd(s_.phi - meshPhi_) : s_.phi; }
 
   std::shared_ptr<Mesh> mesh_;
   FvSettings settings_;

@@ -48,6 +48,20 @@ std::string errorOf(const std::string& text, const std::filesystem::path& dir) {
   return "";
 }
 
+/// A Courant-number blend key of [fluid] on the channel case (hexahedra, written to `dir`):
+/// [5, 10] is taken; reversed, negative, one or three numbers are refused naming the key.
+void expectCourantRangeChecks(const std::string& key, const std::filesystem::path& dir) {
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  EXPECT_EQ(errorOf(channelCaseWith(key + " = [5.0, 10.0]\n"), dir), "");
+  const std::string reversed = errorOf(channelCaseWith(key + " = [10.0, 5.0]\n"), dir);
+  EXPECT_NE(reversed.find(key), std::string::npos) << reversed;
+  EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
+  for (const char* bad : {" = [-1.0, 5.0]\n", " = [5.0]\n", " = [1.0, 2.0, 3.0]\n"}) {
+    const std::string e = errorOf(channelCaseWith(key + bad), dir);
+    EXPECT_NE(e.find(key), std::string::npos) << key << bad << ": " << e;
+  }
+}
+
 } // namespace
 
 TEST(FvModel, CaseErrorsBeforeTheFirstStep) {
@@ -351,16 +365,8 @@ TEST(FvModel, CoupledModelRefusesAMotionTheNewMeshCannotTakeEither) {
 
 TEST(FvModel, RhieChowCarryCourantIsTwoIncreasingNumbers) {
   const auto dir = fsi::fluid::fv::test::scratchDir("model_carry");
-  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
-  EXPECT_EQ(errorOf(channelCaseWith("rhie_chow_carry_courant = [5.0, 10.0]\n"), dir), "");
+  expectCourantRangeChecks("rhie_chow_carry_courant", dir);
   EXPECT_EQ(errorOf(channelCaseWith("convection = \"upwind\"\nrhie_chow_carry_courant = [5.0, 10.0]\n"), dir), "");
-  const std::string reversed = errorOf(channelCaseWith("rhie_chow_carry_courant = [10.0, 5.0]\n"), dir);
-  EXPECT_NE(reversed.find("rhie_chow_carry_courant"), std::string::npos) << reversed;
-  EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
-  const std::string negative = errorOf(channelCaseWith("rhie_chow_carry_courant = [-1.0, 5.0]\n"), dir);
-  EXPECT_NE(negative.find("rhie_chow_carry_courant"), std::string::npos) << negative;
-  const std::string three = errorOf(channelCaseWith("rhie_chow_carry_courant = [1.0, 2.0, 3.0]\n"), dir);
-  EXPECT_NE(three.find("rhie_chow_carry_courant"), std::string::npos) << three;
 }
 
 TEST(FvModel, RhieChowCarryCourantActsOnlyAboveItsFrom) {
@@ -392,13 +398,7 @@ TEST(FvModel, RhieChowCarryCourantActsOnlyAboveItsFrom) {
 
 TEST(FvModel, ConvectionUpwindCourantIsTwoIncreasingNumbersForAHigherOrderScheme) {
   const auto dir = fsi::fluid::fv::test::scratchDir("model_blend");
-  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
-  EXPECT_EQ(errorOf(channelCaseWith("convection_upwind_courant = [5.0, 10.0]\n"), dir), "");
-  const std::string reversed = errorOf(channelCaseWith("convection_upwind_courant = [10.0, 5.0]\n"), dir);
-  EXPECT_NE(reversed.find("convection_upwind_courant"), std::string::npos) << reversed;
-  EXPECT_NE(reversed.find("two increasing Courant numbers"), std::string::npos) << reversed;
-  const std::string one = errorOf(channelCaseWith("convection_upwind_courant = [5.0]\n"), dir);
-  EXPECT_NE(one.find("convection_upwind_courant"), std::string::npos) << one;
+  expectCourantRangeChecks("convection_upwind_courant", dir);
   const std::string upwind =
       errorOf(channelCaseWith("convection = \"upwind\"\nconvection_upwind_courant = [1.0, 2.0]\n"), dir);
   EXPECT_NE(upwind.find("convection = \"upwind\""), std::string::npos) << upwind;
