@@ -157,7 +157,8 @@ std::array<double, 2> courantRange(const Config& c, const std::string& key) {
 
 std::vector<std::string> numericsKeys() {
   std::vector<std::string> keys;
-  for (const char* k : {"convection", "convection_upwind_courant", "rhie_chow_carry_courant", "gradient",
+  for (const char* k : {"convection", "convection_upwind_courant", "rhie_chow_carry_courant", "convecting_flux",
+                        "gradient",
                         "skewness_gradient", "outer_correctors", "non_orthogonal_correctors", "non_orthogonal_limit",
                         "momentum_tolerance", "momentum_max_iterations", "pressure_solver", "cholmod_max_cells",
                         "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
@@ -189,6 +190,9 @@ void readFvSettings(const Config& c, FvSettings& s, FvOutputSettings& o) {
   }
   if (c.has("fluid.rhie_chow_carry_courant"))
     s.rhieChowCarryCourant = courantRange(c, "fluid.rhie_chow_carry_courant");
+  s.convectingFlux = c.text("fluid.convecting_flux", "extrapolated", {"extrapolated", "old"}) == "old"
+                        ? ConvectingFlux::Old
+                        : ConvectingFlux::Extrapolated;
   s.gradient = c.text("fluid.gradient", "least_squares", {"least_squares", "gauss"}) == "gauss"
                    ? GradientScheme::Gauss
                    : GradientScheme::LeastSquares;

@@ -24,6 +24,12 @@ enum class ConvectionScheme {
   LimitedLinearUpwind ///< linear upwind with the face value bounded by its two cell values
 };
 
+/// Face flux that convects the momentum of a step's first outer corrector.
+enum class ConvectingFlux {
+  Extrapolated, ///< 2 phi^n - phi^{n-1} with BDF2 (second order), phi^n with implicit Euler
+  Old           ///< phi^n (first order in time with BDF2)
+};
+
 /// Cell-gradient reconstruction.
 enum class GradientScheme { LeastSquares, Gauss };
 
@@ -72,6 +78,7 @@ struct FvSettings {
   std::array<double, 2> convectionUpwindCourant{0.0, 0.0};
   /// Courant numbers between which the carried-over Rhie-Chow flux fades out (both 0: never)
   std::array<double, 2> rhieChowCarryCourant{0.0, 0.0};
+  ConvectingFlux convectingFlux = ConvectingFlux::Extrapolated; ///< flux of the first outer corrector
   GradientScheme gradient = GradientScheme::LeastSquares; ///< gradient scheme
   SkewnessGradient skewnessGradient = SkewnessGradient::Cell; ///< gradient of the flux's skewness correction
   bool bdf2 = true;                        ///< BDF2 in time (false: implicit Euler)

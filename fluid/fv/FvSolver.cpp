@@ -509,7 +509,8 @@ Eigen::VectorXd FvSolver::beginStep(const TimeCoefficients& tc) {
                                                      static_cast<Eigen::Index>(s_.sweptOld.size()));
     meshPhi_ = tc.c0 * swept - tc.c2 * sweptOld;
   }
-  Eigen::VectorXd convFlux = tc.secondOrder() ? Eigen::VectorXd(2.0 * s_.phi - s_.phiOld) : s_.phi;
+  const bool extrapolate = tc.secondOrder() && settings_.convectingFlux == ConvectingFlux::Extrapolated;
+  Eigen::VectorXd convFlux = extrapolate ? Eigen::VectorXd(2.0 * s_.phi - s_.phiOld) : s_.phi;
   if (meshPhi_.size() > 0) convFlux -= meshPhi_;
   s_.phiOld = s_.phi;
   return convFlux;

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 using namespace fsi::fluid;
 using fsi::common::Config;
@@ -402,4 +403,51 @@ TEST(FvModel, ConvectionUpwindCourantIsTwoIncreasingNumbersForAHigherOrderScheme
   const std::string upwind =
       errorOf(channelCaseWith("convection = \"upwind\"\nconvection_upwind_courant = [1.0, 2.0]\n"), dir);
   EXPECT_NE(upwind.find("convection = \"upwind\""), std::string::npos) << upwind;
+}
+
+TEST(FvModel, ConvectingFluxIsExtrapolatedOrOld) {
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_convecting");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Hexahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  for (const char* ok : {"extrapolated", "old"})
+    EXPECT_EQ(errorOf(channelCaseWith(std::string("convecting_flux = \"") + ok + "\"\n"), dir), "") << ok;
+  const std::string bad = errorOf(channelCaseWith("convecting_flux = \"newest\"\n"), dir);
+  EXPECT_NE(bad.find("convecting_flux"), std::string::npos) << bad;
+  EXPECT_NE(bad.find("extrapolated"), std::string::npos) << bad;
+}
+
+TEST(FvModel, OldConvectingFluxDiffersAtFirstOrderInTheStep) {
+  // Channel flow on tetrahedra, started uniform at the inlet speed, to t = 0.3 s: convecting with
+  // phi^n instead of 2 phi^n - phi^{n-1} changes the BDF2 pressure drop and drag by O(dt) (the
+  // differences halve with the step); with implicit Euler both are phi^n, bit for bit.
+  const auto dir = fsi::fluid::fv::test::scratchDir("model_convecting_run");
+  fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Tetrahedra, 8, 4, 1, 2.0, 0.5, 0.1);
+  auto run = [&](const std::string& keys, int steps) {
+    const Config c = Config::fromString(channelCaseWith("initial_velocity = [1.0, 0.0, 0.0]\n" + keys), dir / "case.toml");
+    auto model = makeFvFluidModel(c, {});
+    const double dt = 0.3 / steps;
+    FluidResult r;
+    for (int i = 0; i < steps; ++i) {
+      model->saveState();
+      r = model->advance(dt * i, dt, {{"plate", 0.0, 0.0, 0.0, false}});
+      model->accept(dt * (i + 1));
+    }
+    return r;
+  };
+  std::vector<double> dpDiff, dragDiff;
+  for (int steps : {12, 24, 48}) {
+    const FluidResult extrapolated = run("", steps);
+    const FluidResult old = run("convecting_flux = \"old\"\n", steps);
+    dpDiff.push_back(std::abs(old.pressureDrop - extrapolated.pressureDrop));
+    dragDiff.push_back(std::abs(old.loads[0].force[0] - extrapolated.loads[0].force[0]));
+  }
+  for (const auto* diff : {&dpDiff, &dragDiff})
+    for (std::size_t k = 1; k < diff->size(); ++k) {
+      const double ratio = (*diff)[k - 1] / (*diff)[k];
+      EXPECT_GT(ratio, 1.7) << "difference " << (*diff)[k - 1] << " -> " << (*diff)[k];
+      EXPECT_LT(ratio, 2.7) << "difference " << (*diff)[k - 1] << " -> " << (*diff)[k];
+    }
+  const FluidResult eulerExtrapolated = run("time_scheme = \"euler\"\n", 6);
+  const FluidResult eulerOld = run("time_scheme = \"euler\"\nconvecting_flux = \"old\"\n", 6);
+  EXPECT_EQ(eulerOld.pressureDrop, eulerExtrapolated.pressureDrop);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(eulerOld.loads[0].force[k], eulerExtrapolated.loads[0].force[k]);
 }
