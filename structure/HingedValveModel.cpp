@@ -67,6 +67,9 @@ void HingedValveModel::advance(double t, double dt, const std::vector<double>& m
   system_.setWindow(t, dt, hasAccepted_ ? acceptedMoments_ : moments, moments);
   system_.takeEvents(); // nothing may be left from an earlier failed step
   std::vector<BodyState> x = current_;
+  if (!hasAccepted_) // the initial acceleration of a free body, from the first window's moment
+    for (std::size_t i = 0; i < n; ++i)
+      if (x[i].stop == StopSide::None) x[i].alpha = system_.acceleration(i, t, x[i].theta, x[i].omega);
   double tt = t;
   integrator_->step(x, tt, dt);
   for (std::size_t i = 0; i < n; ++i)

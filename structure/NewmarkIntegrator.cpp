@@ -23,9 +23,23 @@ NewmarkIntegrator::NewmarkIntegrator(double beta, double gamma) : beta_(beta), g
             0.5 * gamma, ", 1]");
 }
 
+NewmarkIntegrator NewmarkIntegrator::generalizedAlpha(double rhoInfinity) {
+  FSI_CHECK(rhoInfinity >= 0.0 && rhoInfinity <= 1.0, "generalized-alpha rho_infinity = ", rhoInfinity,
+            " must be in [0, 1]");
+  const double alphaM = (2.0 * rhoInfinity - 1.0) / (rhoInfinity + 1.0);
+  const double alphaF = rhoInfinity / (rhoInfinity + 1.0);
+  const double gamma = 0.5 - alphaM + alphaF;
+  const double beta = 0.25 * (1.0 - alphaM + alphaF) * (1.0 - alphaM + alphaF);
+  return NewmarkIntegrator(beta, gamma, alphaM, alphaF, rhoInfinity);
+}
+
+NewmarkIntegrator::NewmarkIntegrator(double beta, double gamma, double alphaM, double alphaF, double rhoInfinity)
+    : beta_(beta), gamma_(gamma), alphaM_(alphaM), alphaF_(alphaF), rhoInfinity_(rhoInfinity) {}
+
 void NewmarkIntegrator::init(HingeSystem& system) { system_ = &system; }
 
 std::string NewmarkIntegrator::name() const {
+  if (carriesAcceleration()) return common::concat("generalized_alpha(rho_infinity=", rhoInfinity_, ")");
   return common::concat("newmark(beta=", beta_, ", gamma=", gamma_, ")");
 }
 
@@ -34,8 +48,12 @@ NewmarkIntegrator::SubStep NewmarkIntegrator::subStep(std::size_t i, const BodyS
   const HingeBody& b = system_->body(i);
   const double dPred = tau * (s.omega + tau * (0.5 - beta_) * alphaA);
   const double omegaPred = s.omega + tau * (1.0 - gamma_) * alphaA;
-  const double alpha = (system_->moment(i, tB) - b.spring * (s.theta + dPred - b.restAngle) - b.damping * omegaPred) /
-                       (b.inertia + b.spring * beta_ * tau * tau + b.damping * gamma_ * tau);
+  // With αm = αf = 0 this is Newmark's equation of motion at tB, term for term.
+  const double f = 1.0 - alphaF_;
+  const double alpha = (system_->moment(i, tB - alphaF_ * tau) - alphaM_ * b.inertia * alphaA -
+                        b.spring * (s.theta + f * dPred - b.restAngle) -
+                        b.damping * (f * omegaPred + alphaF_ * s.omega)) /
+                       ((1.0 - alphaM_) * b.inertia + f * b.spring * beta_ * tau * tau + f * b.damping * gamma_ * tau);
   // Written as τ (ω0 + τ (...)) so that its sign stays right for tiny τ at a stop.
   const double dtheta = tau * (s.omega + tau * ((0.5 - beta_) * alphaA + beta_ * alpha));
   return SubStep{dtheta, omegaPred + gamma_ * tau * alpha, alpha};
@@ -55,7 +73,9 @@ BodyState NewmarkIntegrator::advanceBody(std::size_t i, BodyState s, double tBeg
       tc = tr;
       continue;
     }
-    const double alphaA = sys.acceleration(i, tc, s.theta, s.omega);
+    // Newmark: the equation of motion at the start; generalized-alpha: the carried acceleration
+    // (after an impact or a release, HingeSystem gives the equation of motion's there).
+    const double alphaA = carriesAcceleration() ? s.alpha : sys.acceleration(i, tc, s.theta, s.omega);
     const double h = tEnd - tc;
     const SubStep full = subStep(i, s, alphaA, h, tEnd);
     // Which stop, if any, the end of the step lies beyond (or on, moving into it).

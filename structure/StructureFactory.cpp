@@ -81,7 +81,7 @@ HingeBody toBody(const std::string& name, const BodyKeys& k) {
 }
 
 std::unique_ptr<TimeIntegrator> makeIntegrator(const Config& config, const std::string& which) {
-  // Both integrators' keys are read whatever the choice, so switching `integrator` alone is valid.
+  // Every integrator's keys are read whatever the choice, so switching `integrator` alone is valid.
   const double gamma = config.real("structure.gamma", 0.5, Range::closed(0.5, 1.0), "");
   const double beta = config.real("structure.beta", (gamma + 0.5) * (gamma + 0.5) / 4.0,
                                   Range::closed(0.5 * gamma, 1.0), "");
@@ -91,7 +91,10 @@ std::unique_ptr<TimeIntegrator> makeIntegrator(const Config& config, const std::
   options.relTol = config.real("structure.rtol", 1e-8, Range{0.0, 1e-2, true, false}, "");
   options.absTol = config.real("structure.atol", 1e-10, Range::positive(), "rad, rad/s");
   options.maxSteps = config.integer("structure.max_steps", 100000, Range{1.0, 1e9, false, false});
+  const double rhoInfinity = config.real("structure.rho_infinity", 0.5, Range::closed(0.0, 1.0), "");
   if (which == "newmark") return std::make_unique<NewmarkIntegrator>(beta, gamma);
+  if (which == "generalized_alpha")
+    return std::make_unique<NewmarkIntegrator>(NewmarkIntegrator::generalizedAlpha(rhoInfinity));
   return std::make_unique<CvodeIntegrator>(options);
 }
 
@@ -106,7 +109,8 @@ std::vector<std::string> bodyNamesOf(const Config& config) {
 
 std::unique_ptr<StructureModel> makeStructureModel(const Config& config) {
   const std::string model = config.text("structure.model", "bileaflet", {"bileaflet", "tilting_disc", "hinged_plate"});
-  const std::string integrator = config.text("structure.integrator", "newmark", {"newmark", "cvode"});
+  const std::string integrator =
+      config.text("structure.integrator", "newmark", {"newmark", "generalized_alpha", "cvode"});
 
   BodyKeys defaults;
   const std::vector<std::string> names = bodyNamesOf(config);

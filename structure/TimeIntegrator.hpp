@@ -22,8 +22,9 @@ public:
   virtual void init(HingeSystem& system) = 0;
 
   /// Advances from t to t + dt [s]; [t, t + dt] must lie within the system's current window.
-  /// - x: in, the state of every body at t (alpha is ignored: it is recomputed from the equation
-  ///   of motion); out, the state at t + dt, alpha being the acceleration there (0 when held).
+  /// - x: in, the state of every body at t (alpha: the acceleration there, used by the methods that
+  ///   carry it, such as generalized-alpha; the others recompute it from the equation of motion);
+  ///   out, the state at t + dt, alpha being the acceleration there (0 when held).
   /// - t: in, the start time; out, t + dt.
   /// - dt: the step [s], > 0, taken in full.
   /// Impacts and releases inside the step are recorded in the system (HingeSystem::takeEvents()).

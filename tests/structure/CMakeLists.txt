@@ -1,6 +1,7 @@
 # Unit tests of the hinged valve structure: integrators against closed forms, stop law, model, factory.
 add_executable(test_structure
   CheckpointTest.cpp
+  GeneralizedAlphaTest.cpp
   test_integrators.cpp
   test_stops.cpp
   test_model.cpp

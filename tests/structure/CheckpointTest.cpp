@@ -72,7 +72,7 @@ TEST_P(StructureCheckpoint, RestoredModelContinuesBitForBit) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, StructureCheckpoint, ::testing::Values("newmark", "cvode"));
+INSTANTIATE_TEST_SUITE_P(Integrators, StructureCheckpoint, ::testing::Values("newmark", "generalized_alpha", "cvode"));
 
 TEST(StructureCheckpoint, AnotherValveIsRefused) {
   auto bileaflet = build("newmark");

@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace fsi::structure::test {
 
@@ -82,5 +83,31 @@ struct Oscillator {
            std::exp(-s * t) * ((-s * A + wd * B) * std::cos(wd * t) + (-s * B - wd * A) * std::sin(wd * t));
   }
 };
+
+/// Integrates one body from t = 0 in n equal steps up to tEnd, with the window [0, tEnd] under a
+/// moment linear from m0 to m1; calls `each(step index, state, t)` after every step.
+template <class Each>
+inline BodyState integrate(TimeIntegrator& integrator, const HingeBody& body, double theta0, double omega0, double m0,
+                    double m1, double tEnd, int n, Each&& each) {
+  HingeSystem system({body});
+  system.setWindow(0.0, tEnd, {m0}, {m1});
+  integrator.init(system);
+  // the acceleration of the equation of motion at t = 0 (carried by generalized-alpha)
+  const double alpha0 = (m0 - body.spring * (theta0 - body.restAngle) - body.damping * omega0) / body.inertia;
+  std::vector<BodyState> x{BodyState{theta0, omega0, alpha0, StopSide::None}};
+  double t = 0.0;
+  const double h = tEnd / n;
+  for (int k = 1; k <= n; ++k) {
+    const double target = k == n ? tEnd : k * h;
+    integrator.step(x, t, target - t);
+    each(k, x[0], t);
+  }
+  EXPECT_TRUE(system.takeEvents().empty());
+  return x[0];
+}
+
+template <class... A> inline BodyState integrate(TimeIntegrator& integrator, const HingeBody& body, A... args) {
+  return integrate(integrator, body, args..., [](int, const BodyState&, double) {});
+}
 
 } // namespace fsi::structure::test

@@ -101,7 +101,7 @@ TEST(Factory, UnknownNamesListTheValidOnes) {
   EXPECT_NE(model.find("\"bileaflet\", \"tilting_disc\""), std::string::npos) << model;
   const std::string integrator = errorOf("integrator = \"euler\"");
   EXPECT_NE(integrator.find("[structure] integrator"), std::string::npos) << integrator;
-  EXPECT_NE(integrator.find("\"newmark\", \"cvode\""), std::string::npos) << integrator;
+  EXPECT_NE(integrator.find("\"newmark\", \"generalized_alpha\", \"cvode\""), std::string::npos) << integrator;
   const std::string method = errorOf("integrator = \"cvode\"\nmethod = \"rk4\"");
   EXPECT_NE(method.find("[structure] method"), std::string::npos) << method;
   EXPECT_NE(method.find("\"bdf\", \"adams\""), std::string::npos) << method;

@@ -11,30 +11,6 @@
 namespace fsi::structure::test {
 namespace {
 
-/// Integrates one body from t = 0 in n equal steps up to tEnd, with the window [0, tEnd] under a
-/// moment linear from m0 to m1; calls `each(step index, state, t)` after every step.
-template <class Each>
-BodyState integrate(TimeIntegrator& integrator, const HingeBody& body, double theta0, double omega0, double m0,
-                    double m1, double tEnd, int n, Each&& each) {
-  HingeSystem system({body});
-  system.setWindow(0.0, tEnd, {m0}, {m1});
-  integrator.init(system);
-  std::vector<BodyState> x{BodyState{theta0, omega0, 0.0, StopSide::None}};
-  double t = 0.0;
-  const double h = tEnd / n;
-  for (int k = 1; k <= n; ++k) {
-    const double target = k == n ? tEnd : k * h;
-    integrator.step(x, t, target - t);
-    each(k, x[0], t);
-  }
-  EXPECT_TRUE(system.takeEvents().empty());
-  return x[0];
-}
-
-template <class... A> BodyState integrate(TimeIntegrator& integrator, const HingeBody& body, A... args) {
-  return integrate(integrator, body, args..., [](int, const BodyState&, double) {});
-}
-
 class FreeBody : public ::testing::TestWithParam<Kind> {};
 
 // θ = θ0 + ω0 t + M t²/(2I): Newmark is exact (to round-off) for a constant acceleration.
