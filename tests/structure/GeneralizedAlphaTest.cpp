@@ -19,22 +19,8 @@ class GeneralizedAlpha : public ::testing::TestWithParam<double> {};
 
 // Errors at t = T for h, h/2, h/4, h/8 on a forced damped spring give an order of 2.
 TEST_P(GeneralizedAlpha, SecondOrderConvergence) {
-  const double I = sjmInertia, k = 1e-4, c = 2.0 * 0.05 * std::sqrt(k * I);
-  const Oscillator exact{I, k, c, 0.0, 1e-6, 2e-4, 0.05, 1.0};
-  const double T = 0.1;
-  std::vector<double> errors;
-  for (int n : {100, 200, 400, 800}) {
-    NewmarkIntegrator method = NewmarkIntegrator::generalizedAlpha(GetParam());
-    const BodyState end =
-        integrate(method, freeBody(I, k, c), exact.theta0, exact.omega0, exact.a, exact.a + exact.b * T, T, n);
-    errors.push_back(std::abs(end.theta - exact.theta(T)));
-  }
-  for (std::size_t i = 1; i < errors.size(); ++i) {
-    const double order = std::log2(errors[i - 1] / errors[i]);
-    report("order_" + std::to_string(i), order);
-    EXPECT_GE(order, 1.9) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
-    EXPECT_LE(order, 2.1) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
-  }
+  NewmarkIntegrator method = NewmarkIntegrator::generalizedAlpha(GetParam());
+  expectSecondOrderOnForcedSpring(method);
 }
 
 // A spring far too stiff for the step (ωh = 1e4): the free oscillation decays by ρ∞ per step

@@ -110,4 +110,24 @@ template <class... A> inline BodyState integrate(TimeIntegrator& integrator, con
   return integrate(integrator, body, args..., [](int, const BodyState&, double) {});
 }
 
+/// Errors at t = T = 0.1 s for h, h/2, h/4, h/8 on a forced damped spring (damping ratio 0.05)
+/// integrated by `integrator`; expects an order of 2 (1.9 to 2.1) at every refinement.
+inline void expectSecondOrderOnForcedSpring(TimeIntegrator& integrator) {
+  const double I = sjmInertia, k = 1e-4, c = 2.0 * 0.05 * std::sqrt(k * I);
+  const Oscillator exact{I, k, c, 0.0, 1e-6, 2e-4, 0.05, 1.0};
+  const double T = 0.1;
+  std::vector<double> errors;
+  for (int n : {100, 200, 400, 800}) {
+    const BodyState end =
+        integrate(integrator, freeBody(I, k, c), exact.theta0, exact.omega0, exact.a, exact.a + exact.b * T, T, n);
+    errors.push_back(std::abs(end.theta - exact.theta(T)));
+  }
+  for (std::size_t i = 1; i < errors.size(); ++i) {
+    const double order = std::log2(errors[i - 1] / errors[i]);
+    report("order_" + std::to_string(i), order);
+    EXPECT_GE(order, 1.9) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
+    EXPECT_LE(order, 2.1) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
+  }
+}
+
 } // namespace fsi::structure::test

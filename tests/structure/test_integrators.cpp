@@ -100,22 +100,8 @@ TEST(Newmark, SpringPeriodAndEnergyConservation) {
 
 // Errors at t = T for h, h/2, h/4, h/8 on a forced damped spring give an order of 2.
 TEST(Newmark, SecondOrderConvergence) {
-  const double I = sjmInertia, k = 1e-4, c = 2.0 * 0.05 * std::sqrt(k * I);
-  const Oscillator exact{I, k, c, 0.0, 1e-6, 2e-4, 0.05, 1.0};
-  const double T = 0.1;
-  std::vector<double> errors;
-  for (int n : {100, 200, 400, 800}) {
-    NewmarkIntegrator newmark;
-    const BodyState end = integrate(newmark, freeBody(I, k, c), exact.theta0, exact.omega0, exact.a,
-                                    exact.a + exact.b * T, T, n);
-    errors.push_back(std::abs(end.theta - exact.theta(T)));
-  }
-  for (std::size_t i = 1; i < errors.size(); ++i) {
-    const double order = std::log2(errors[i - 1] / errors[i]);
-    report("order_" + std::to_string(i), order);
-    EXPECT_GE(order, 1.9) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
-    EXPECT_LE(order, 2.1) << "refinement " << i << ": errors " << errors[i - 1] << " -> " << errors[i];
-  }
+  NewmarkIntegrator newmark;
+  expectSecondOrderOnForcedSpring(newmark);
 }
 
 // β = 0.3025, γ = 0.6 damps numerically: the free spring's energy decays, unlike average acceleration.
