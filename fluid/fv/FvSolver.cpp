@@ -491,10 +491,12 @@ StepReport FvSolver::step(double dt) {
   // error 2.0 % instead of 0.8 %.) gradP_ and pb_ are those of time() already: every change of
   // p, of the time or of the geometry updates them.
   StepReport rep;
+  const bool blended = settings_.convectionUpwindCourant[1] > 0.0 || settings_.rhieChowCarryCourant[1] > 0.0;
   for (int outer = 0; outer < settings_.outerCorrectors; ++outer) {
     if (outer > 0) convFlux = relativeFlux();
-    const Eigen::VectorXd momentumDiag = predictMomentum(tc, convFlux, t1, rep);
-    correctPressure(tc, convFlux, momentumDiag, t1, rep);
+    const Eigen::VectorXd courant = blended ? fvc::courantNumbers(*mesh_, convFlux, tc.dt) : Eigen::VectorXd();
+    const Eigen::VectorXd momentumDiag = predictMomentum(tc, convFlux, courant, t1, rep);
+    correctPressure(tc, courant, momentumDiag, t1, rep);
   }
   endStep(dt, rep);
   return rep;
@@ -522,11 +524,11 @@ void FvSolver::removeEmptyComponent(VectorField& u) const {
   for (int c = 0; c < u.rows(); ++c) u.row(c) -= u.row(c).dot(en.transpose()) * en.transpose();
 }
 
-Eigen::VectorXd FvSolver::predictMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, double t1,
-                                          StepReport& rep) {
+Eigen::VectorXd FvSolver::predictMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                                          const Eigen::VectorXd& courant, double t1, StepReport& rep) {
   const int n = mesh_->nCells();
   rep.momentum = SolveStatus{};
-  const FvMatrix mom = assembleMomentum(tc, convFlux);
+  const FvMatrix mom = assembleMomentum(tc, convFlux, courant);
   pattern_->fill(mom, momentumValues_);
   const CsrView momentum{n, pressureMatrix_.outerIndexPtr(), pressureMatrix_.innerIndexPtr(),
                          momentumValues_.data()}; // same pattern as the pressure matrix
@@ -546,7 +548,8 @@ Eigen::VectorXd FvSolver::predictMomentum(const TimeCoefficients& tc, const Eige
   return mom.diag;
 }
 
-FvMatrix FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux) const {
+FvMatrix FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                                    const Eigen::VectorXd& courant) const {
   const Mesh& mesh = *mesh_;
   const bool mv = moving(); // static mesh: every time level has the current volumes
   FvMatrix m = fvm::ddt(mesh, tc, s_.uOld, uOldOld_, mv ? s_.volume : mesh.cellVolumes(),
@@ -574,7 +577,7 @@ FvMatrix FvSolver::assembleMomentum(const TimeCoefficients& tc, const Eigen::Vec
     for (int k = 0; k < 3; ++k) m.source(c, k) -= vol[c] * gradP_(c, k) / rho;
   const auto [blendFrom, blendTo] = settings_.convectionUpwindCourant;
   const Eigen::VectorXd blend =
-      blendTo > 0.0 ? fvc::courantBlendWeights(mesh, convFlux, tc.dt, blendFrom, blendTo) : Eigen::VectorXd();
+      blendTo > 0.0 ? fvc::courantBlendWeights(mesh, courant, blendFrom, blendTo) : Eigen::VectorXd();
   for (int k = 0; k < 3; ++k) { // one component at a time: one gradient field alive
     const GradField gradU = (*gradient_)(s_.u.col(k), ub_.col(k), outletVelocity);
     m.source.col(k) += fvc::convectionCorrection(mesh, convFlux, s_.u.col(k), gradU, settings_.convection,
@@ -643,7 +646,7 @@ Eigen::VectorXd FvSolver::velocityFlux(const VectorField& u) const {
   return phi;
 }
 
-Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& courant,
                                         const Eigen::VectorXd& momentumDiag) const {
   const Mesh& m = *mesh_;
   const int nif = m.nInternalFaces();
@@ -670,7 +673,7 @@ Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen:
   // sjm27_3d, strong coupling at dt = 0.16 ms): rhie_chow_carry_courant fades it out there.
   const auto [carryFrom, carryTo] = settings_.rhieChowCarryCourant;
   const Eigen::VectorXd carry =
-      carryTo > 0.0 ? fvc::courantBlendWeights(m, convFlux, tc.dt, carryFrom, carryTo) : Eigen::VectorXd();
+      carryTo > 0.0 ? fvc::courantBlendWeights(m, courant, carryFrom, carryTo) : Eigen::VectorXd();
   const auto carried = [&](int f, double beta) {
     return (carry.size() > 0 ? carry[f] : 1.0) * beta * (c1 * e[f] + c2 * eOld[f]);
   };
@@ -694,7 +697,7 @@ Eigen::VectorXd FvSolver::predictedFlux(const TimeCoefficients& tc, const Eigen:
   return phi;
 }
 
-void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& courant,
                                const Eigen::VectorXd& momentumDiag, double t1, StepReport& rep) {
   // pressure correction psi = tau p' / rho
   const Mesh& m = *mesh_;
@@ -704,7 +707,7 @@ void FvSolver::correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd
   const auto& nei = m.neighbour();
   const auto& dca = m.deltaCoeffArea();
   const double tau = 1.0 / tc.c0;
-  const Eigen::VectorXd phiStar = predictedFlux(tc, convFlux, momentumDiag);
+  const Eigen::VectorXd phiStar = predictedFlux(tc, courant, momentumDiag);
   const Eigen::VectorXd divStar = fvc::div(m, phiStar);
   Eigen::VectorXd psi = Eigen::VectorXd::Zero(n);
   Eigen::VectorXd psiB = Eigen::VectorXd::Zero(m.nBoundaryFaces());

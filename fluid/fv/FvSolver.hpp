@@ -215,12 +215,14 @@ private:
   /// Shifts the time levels and forms the mesh flux of the step; returns the convecting flux.
   Eigen::VectorXd beginStep(const TimeCoefficients& tc);
   /// Momentum predictor: solves for u with the old pressure gradient; returns the momentum diagonal.
-  Eigen::VectorXd predictMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux, double t1,
-                                  StepReport& rep);
-  FvMatrix assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux) const;
-  /// Pressure correction: makes the face fluxes divergence-free, corrects u and p; `convFlux` is
-  /// the step's convecting flux relative to the mesh (its Courant numbers blend the carried flux).
-  void correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+  /// `courant`: the cells' Courant numbers of `convFlux` when a Courant-number blend is set (else empty).
+  Eigen::VectorXd predictMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                                  const Eigen::VectorXd& courant, double t1, StepReport& rep);
+  FvMatrix assembleMomentum(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+                            const Eigen::VectorXd& courant) const;
+  /// Pressure correction: makes the face fluxes divergence-free, corrects u and p; `courant` as
+  /// for predictMomentum() (it blends the carried flux).
+  void correctPressure(const TimeCoefficients& tc, const Eigen::VectorXd& courant,
                        const Eigen::VectorXd& momentumDiag, double t1, StepReport& rep);
   /// Carries the Rhie-Chow flux over, closes the step and fills the diagnostics.
   void endStep(double dt, StepReport& rep);
@@ -236,8 +238,8 @@ private:
   fvc::NonOrthLimit nonOrthLimit(const Eigen::VectorXd& values) const;
   /// Rhie-Chow flux of the predicted velocity; `momentumDiag` is the diagonal of the momentum
   /// matrix (its part without the time term weights the carried-over Rhie-Chow flux, which
-  /// FvSettings::rhieChowCarryCourant fades out by the Courant numbers of `convFlux`).
-  Eigen::VectorXd predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& convFlux,
+  /// FvSettings::rhieChowCarryCourant fades out by the cells' Courant numbers `courant`).
+  Eigen::VectorXd predictedFlux(const TimeCoefficients& tc, const Eigen::VectorXd& courant,
                                 const Eigen::VectorXd& momentumDiag) const;
   void removeEmptyComponent(VectorField& u) const;
   bool moving() const { return !s_.volume.empty(); }

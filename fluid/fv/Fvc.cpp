@@ -52,12 +52,11 @@ Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, do
   return courant;
 }
 
-Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to) {
+Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& courant, double from, double to) {
   assert(0.0 <= from && from < to);
   const auto& own = mesh.owner();
   const auto& nei = mesh.neighbour();
   const int nif = mesh.nInternalFaces();
-  const Eigen::VectorXd courant = courantNumbers(mesh, flux, dt);
   Eigen::VectorXd w(mesh.nFaces());
 #pragma omp parallel for schedule(static) if (nif > parallelLoopSize)
   for (int f = 0; f < nif; ++f) {

@@ -24,10 +24,10 @@ Eigen::VectorXd convectionCorrection(const Mesh& mesh, const Eigen::VectorXd& fl
 /// relative to the mesh over a step dt [s].
 Eigen::VectorXd courantNumbers(const Mesh& mesh, const Eigen::VectorXd& flux, double dt);
 /// Weights of an explicit face term blended out by the Courant number (OpenFOAM's CoBlended): on
-/// each face 1 where the larger Courant number of its cells (a boundary face: its owner's),
-/// 0.5 sum|flux| dt / V, is at most `from`, 0 where it is at least `to`, linear in between. `flux`: the
-/// convecting volume flux [m^3/s], relative to the mesh; dt [s]; 0 <= from < to.
-Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& flux, double dt, double from, double to);
+/// each face 1 where the larger Courant number of its cells (a boundary face: its owner's)
+/// is at most `from`, 0 where it is at least `to`, linear in between. `courant`: the cells' Courant
+/// numbers of the convecting flux (courantNumbers()); 0 <= from < to.
+Eigen::VectorXd courantBlendWeights(const Mesh& mesh, const Eigen::VectorXd& courant, double from, double to);
 /// Limit on an explicit non-orthogonal correction (OpenFOAM's `limited` laplacian schemes): on
 /// each face it is at most `ratio` times the orthogonal part |S|^2/(d.S) |x_N - x_P| of the cell
 /// values `values`; ratio = psi / (1 - psi) for OpenFOAM's coefficient psi.

@@ -26,6 +26,8 @@ struct UniformBox {
         flux(mesh.nFaces()), h(1.0 / n) {
     for (int f = 0; f < mesh.nFaces(); ++f) flux[f] = mesh.faceAreas()[f].x(); // U = 1 m/s
   }
+  /// The cells' Courant numbers of the flux over a step dt [s].
+  Eigen::VectorXd courant(double dt) const { return fvc::courantNumbers(mesh, flux, dt); }
   /// Doubles the flux through every face of cell 0, the inlet corner: at dt = 1.2 h its Courant
   /// number is 0.5 (2 + 2) h^2 dt / h^3 = 2.4, its downstream neighbour's 1.8, the others' 1.2.
   void doubleCornerFlux() {
@@ -43,7 +45,7 @@ TEST(FvConvectionBlend, WeightsFollowTheCourantNumber) {
   const double from = 2.0, to = 4.0;
   for (const auto& [courant, weight] : {std::pair{1.0, 1.0}, {2.0, 1.0}, {3.0, 0.5}, {3.5, 0.25}, {4.0, 0.0}, {9.0, 0.0}}) {
     const double dt = courant * box.h; // U = 1
-    const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.flux, dt, from, to);
+    const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.courant(dt), from, to);
     for (int f = 0; f < box.mesh.nInternalFaces(); ++f)
       ASSERT_NEAR(w[f], weight, 1e-12) << "Courant " << courant << ", face " << f;
   }
@@ -58,7 +60,7 @@ TEST(FvConvectionBlend, AFaceTakesTheLargerCourantNumberOfItsCells) {
   const auto& nei = box.mesh.neighbour();
   const int nif = box.mesh.nInternalFaces();
   ASSERT_LT(box.mesh.cellCentres()[cell].x(), box.h);
-  const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.flux, dt, 2.0, 4.0);
+  const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.courant(dt), 2.0, 4.0);
   int weighted = 0;
   for (int f = 0; f < nif; ++f) {
     const bool touches = own[f] == cell || nei[f] == cell;
@@ -75,7 +77,7 @@ TEST(FvConvectionBlend, ABoundaryFaceTakesItsOwnersCourantNumber) {
   const double dt = 1.2 * box.h;
   const auto& own = box.mesh.owner();
   const int nif = box.mesh.nInternalFaces();
-  const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.flux, dt, 2.0, 4.0);
+  const Eigen::VectorXd w = fvc::courantBlendWeights(box.mesh, box.courant(dt), 2.0, 4.0);
   int weighted = 0;
   for (int f = nif; f < box.mesh.nFaces(); ++f) {
     EXPECT_NEAR(w[f], own[f] == cell ? 0.8 : 1.0, 1e-12) << f;

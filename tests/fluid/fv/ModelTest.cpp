@@ -49,6 +49,20 @@ std::string errorOf(const std::string& text, const std::filesystem::path& dir) {
   return "";
 }
 
+/// Runs the plate-at-rest channel case `text` (its mesh in `dir`) for `steps` windows of dt [s]
+/// from t = 0 and returns the last window's result.
+FluidResult runChannel(const std::string& text, const std::filesystem::path& dir, int steps, double dt) {
+  const Config c = Config::fromString(text, dir / "case.toml");
+  auto model = makeFvFluidModel(c, {});
+  FluidResult r;
+  for (int i = 0; i < steps; ++i) {
+    model->saveState();
+    r = model->advance(dt * i, dt, {{"plate", 0.0, 0.0, 0.0, false}});
+    model->accept(dt * (i + 1));
+  }
+  return r;
+}
+
 /// A Courant-number blend key of [fluid] on the channel case (hexahedra, written to `dir`):
 /// [5, 10] is taken; reversed, negative, one or three numbers are refused naming the key.
 void expectCourantRangeChecks(const std::string& key, const std::filesystem::path& dir) {
@@ -376,17 +390,7 @@ TEST(FvModel, RhieChowCarryCourantActsOnlyAboveItsFrom) {
   // numbers takes the carried-over Rhie-Chow flux out everywhere and changes the loads.
   const auto dir = fsi::fluid::fv::test::scratchDir("model_carry_run");
   fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Tetrahedra, 8, 4, 1, 2.0, 0.5, 0.1);
-  auto run = [&](const std::string& keys) {
-    const Config c = Config::fromString(channelCaseWith(keys), dir / "case.toml");
-    auto model = makeFvFluidModel(c, {});
-    FluidResult r;
-    for (int i = 0; i < 6; ++i) {
-      model->saveState();
-      r = model->advance(0.05 * i, 0.05, {{"plate", 0.0, 0.0, 0.0, false}});
-      model->accept(0.05 * (i + 1));
-    }
-    return r;
-  };
+  auto run = [&](const std::string& keys) { return runChannel(channelCaseWith(keys), dir, 6, 0.05); };
   const FluidResult plain = run("");
   const FluidResult above = run("rhie_chow_carry_courant = [50.0, 100.0]\n");
   const FluidResult everywhere = run("rhie_chow_carry_courant = [0.0, 1e-9]\n");
@@ -422,16 +426,7 @@ TEST(FvModel, OldConvectingFluxDiffersAtFirstOrderInTheStep) {
   const auto dir = fsi::fluid::fv::test::scratchDir("model_convecting_run");
   fsi::fluid::fv::test::makeBoxMesh(dir / "mesh.msh", fsi::fluid::fv::test::BoxCells::Tetrahedra, 8, 4, 1, 2.0, 0.5, 0.1);
   auto run = [&](const std::string& keys, int steps) {
-    const Config c = Config::fromString(channelCaseWith("initial_velocity = [1.0, 0.0, 0.0]\n" + keys), dir / "case.toml");
-    auto model = makeFvFluidModel(c, {});
-    const double dt = 0.3 / steps;
-    FluidResult r;
-    for (int i = 0; i < steps; ++i) {
-      model->saveState();
-      r = model->advance(dt * i, dt, {{"plate", 0.0, 0.0, 0.0, false}});
-      model->accept(dt * (i + 1));
-    }
-    return r;
+    return runChannel(channelCaseWith("initial_velocity = [1.0, 0.0, 0.0]\n" + keys), dir, steps, 0.3 / steps);
   };
   std::vector<double> dpDiff, dragDiff;
   for (int steps : {12, 24, 48}) {
