@@ -158,10 +158,9 @@ std::array<double, 2> courantRange(const Config& c, const std::string& key) {
 std::vector<std::string> numericsKeys() {
   std::vector<std::string> keys;
   for (const char* k : {"convection", "convection_upwind_courant", "rhie_chow_carry_courant", "convecting_flux",
-                        "gradient",
-                        "skewness_gradient", "outer_correctors", "non_orthogonal_correctors", "non_orthogonal_limit",
-                        "momentum_tolerance", "momentum_max_iterations", "pressure_solver", "cholmod_max_cells",
-                        "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
+                        "gradient", "skewness_gradient", "outer_correctors", "non_orthogonal_correctors",
+                        "non_orthogonal_limit", "momentum_tolerance", "momentum_max_iterations", "pressure_solver",
+                        "cholmod_max_cells", "pressure_tolerance", "pressure_relative_tolerance", "pressure_reuse",
                         "pressure_max_iterations", "remesh.max_non_orthogonality", "remesh.max_skewness",
                         "remesh.min_volume_ratio"})
     keys.push_back(std::string("fluid.") + k);
