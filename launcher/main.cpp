@@ -26,6 +26,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -302,38 +303,33 @@ common::FoundCheckpoint checkpointToResume(const common::Config& config, const c
   return *found;
 }
 
-int launch(int argc, char** argv) {
-  const LauncherOptions o = parse(argc, argv);
-  // Check everything before anything starts or is written.
-  const auto config = common::Config::load(o.caseFile, o.overrides);
-  const auto run = common::readRunSettings(config, o.outputDir);
+/// The case and its run settings, checked: keys, ranges, files, bodies, output folder.
+struct CheckedCase {
+  common::Config config;
+  common::RunSettings run;
+};
+
+/// Checks everything before anything starts or is written; throws fsi::Error on bad input.
+CheckedCase checkCase(const LauncherOptions& o) {
+  CheckedCase c{common::Config::load(o.caseFile, o.overrides), {}};
+  const common::Config& config = c.config;
+  c.run = common::readRunSettings(config, o.outputDir);
   const auto structure = structure::makeStructureModel(config);
   auto fluidBodies = fluid::checkFluidCase(config); // the fluid model is built (and meshed) by fsi-fluid alone
   coupler::readCouplingSettings(config);
   config.rejectUnknown();
   checkBodies(config, *structure, std::move(fluidBodies));
-  checkInputsOutside(config, run.outputDir, !o.outputDir.empty());
+  checkInputsOutside(config, c.run.outputDir, !o.outputDir.empty());
   if (!o.securityDir.empty())
     for (const char* name : {"fsi-structure", "fsi-fluid", "fsi-coupler"})
       FSI_CHECK(std::filesystem::is_regular_file(o.securityDir / (std::string(name) + ".xml")), "fsi-run: --security ",
                 o.securityDir.string(), ": no ", name, ".xml (make the folder with scripts/dds-security)");
-  if (o.checkOnly) {
-    std::cout << config.file().string() << ": the case is valid (" << run.windows() << " windows)\n";
-    return 0;
-  }
-  const bool resuming = !o.resumeDir.empty();
-  FSI_CHECK(!resuming || std::filesystem::is_directory(run.outputDir), "fsi-run: --resume ", run.outputDir.string(),
-            ": no such output folder");
+  return c;
+}
 
-  std::filesystem::create_directories(run.outputDir);
-  const std::string runId = o.runId.empty() ? makeRunId() : o.runId;
-  char host[64] = {};
-  gethostname(host, sizeof host - 1);
-  const launcher::OutputLock lock(run.outputDir, common::concat("fsi-run pid ", getpid(), " on ", host, ", run ", runId,
-                                                                ", case ", config.file().string()));
-  std::optional<common::FoundCheckpoint> from;
-  if (resuming) from = checkpointToResume(config, run);
-
+/// Writes case.resolved.toml (returned: the processes read it) and case.inputs.toml; a new run
+/// removes the history of an earlier one.
+std::filesystem::path writeRunRecords(const common::Config& config, const common::RunSettings& run, bool resuming) {
   const auto resolved = run.outputDir / "case.resolved.toml";
   {
     std::ofstream out(resolved);
@@ -348,47 +344,66 @@ int launch(int argc, char** argv) {
   }
   if (!resuming)
     for (const char* f : {"history.csv", "events.csv"}) std::filesystem::remove(run.outputDir / f);
+  return resolved;
+}
 
-  std::filesystem::path securityDir = o.securityDir;
-  if (o.secure) {
-    securityDir = run.outputDir / "security";
-    std::filesystem::remove_all(securityDir);
-    makeSecurityMaterial(securityDir);
-  }
+/// The DDS Security folder of the run: --security's, a new one in the output folder with
+/// --secure, or none (empty).
+std::filesystem::path securityFolder(const LauncherOptions& o, const common::RunSettings& run) {
+  if (!o.secure) return o.securityDir;
+  const auto dir = run.outputDir / "security";
+  std::filesystem::remove_all(dir);
+  makeSecurityMaterial(dir);
+  return dir;
+}
+
+/// What the three processes are started with.
+struct ProcessInputs {
+  std::filesystem::path resolvedCase;
+  std::string runId;
+  std::optional<common::FoundCheckpoint> from; ///< the checkpoint of a resumed run
+  std::filesystem::path securityDir;           ///< empty: no DDS Security
+};
+
+/// Starts fsi-structure, fsi-fluid and fsi-coupler in `group`, each with its log in the output folder.
+void startProcesses(launcher::ProcessGroup& group, const LauncherOptions& o, const common::RunSettings& run,
+                    const ProcessInputs& in) {
   const char* userUri = std::getenv("CYCLONEDDS_URI");
   const std::string baseUri = userUri && *userUri ? userUri : "file://" + transport::loopbackConfigPath();
-
-  std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe").parent_path();
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe").parent_path();
   const std::string timeout = common::concat(o.heartbeatTimeout);
-  launcher::ProcessGroup group;
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
   for (const char* name : {"fsi-structure", "fsi-fluid", "fsi-coupler"}) {
     const auto log = run.outputDir / (std::string(name).substr(4) + ".log");
-    std::vector<std::string> args{(self / name).string(), "--case", resolved.string(), "--run-id", runId, "--out",
-                                  run.outputDir.string(), "--heartbeat-timeout", timeout};
-    if (from) {
-      args.insert(args.end(), {"--resume", from->folder.string()});
-      std::ofstream(log, std::ios::app) << "---- resumed from " << from->folder.string() << " (window "
-                                        << from->manifest.window << ") ----\n";
+    std::vector<std::string> args{(self / name).string(), "--case", in.resolvedCase.string(), "--run-id", in.runId,
+                                  "--out", run.outputDir.string(), "--heartbeat-timeout", timeout};
+    if (in.from) {
+      args.insert(args.end(), {"--resume", in.from->folder.string()});
+      std::ofstream(log, std::ios::app) << "---- resumed from " << in.from->folder.string() << " (window "
+                                        << in.from->manifest.window << ") ----\n";
     } else {
       std::filesystem::remove(log);
     }
     std::vector<std::string> env;
-    if (!securityDir.empty())
-      env.push_back("CYCLONEDDS_URI=" + baseUri + ",file://" + (securityDir / (std::string(name) + ".xml")).string());
+    if (!in.securityDir.empty())
+      env.push_back("CYCLONEDDS_URI=" + baseUri + ",file://" + (in.securityDir / (std::string(name) + ".xml")).string());
     group.start(name, args, log, env);
   }
-  common::logInfo("run ", runId, ": ", config.file().string(), " -> ", run.outputDir.string(),
-                  from ? common::concat(", resumed from window ", from->manifest.window, " (t = ", from->manifest.time, " s)")
-                       : std::string(),
-                  securityDir.empty() ? "" : ", DDS Security with " + securityDir.string());
+}
 
+/// How the supervised processes ended.
+struct Supervision {
+  std::optional<std::size_t> firstFailure; ///< the process that failed first
+  double wall = 0.0;                       ///< seconds from the start to the last exit
+};
+
+/// Shows the progress until every process has ended; on the first failure (or an interrupt)
+/// stops the others, killing them after a grace time.
+Supervision supervise(launcher::ProcessGroup& group, const LauncherOptions& o, const common::RunSettings& run) {
   const bool tty = isatty(STDERR_FILENO);
   const auto start = std::chrono::steady_clock::now();
   auto lastShown = start - std::chrono::hours(1);
   launcher::TimeLeft timeLeft; // from the rows this launcher sees (a resumed run starts later)
-  std::optional<std::size_t> firstFailure;
+  Supervision s;
   auto failedAt = std::chrono::steady_clock::time_point::max(); // when the first process failed
   const auto grace = std::chrono::milliseconds(static_cast<long>(o.heartbeatTimeout * 1000) + 2000);
   bool interruptedSent = false;
@@ -396,8 +411,8 @@ int launch(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
     for (std::size_t i : group.poll()) {
       const auto& e = group.exit(i);
-      if (!e.ok() && !firstFailure) {
-        firstFailure = i;
+      if (!e.ok() && !s.firstFailure) {
+        s.firstFailure = i;
         failedAt = std::chrono::steady_clock::now();
       }
       if (!e.ok()) common::logError(group.name(i), " ", e.describe());
@@ -424,14 +439,19 @@ int launch(int argc, char** argv) {
     }
   }
   if (tty) std::fputc('\n', stderr);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  s.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return s;
+}
 
+/// The run's exit status, logged with the reason: 130 interrupted, 1 a process failed, 0 the
+/// run reached its end time.
+int outcome(const launcher::ProcessGroup& group, const Supervision& s, const common::RunSettings& run) {
   if (interrupted) {
     common::logError("run interrupted; outputs so far are in ", run.outputDir.string());
     return 130;
   }
-  if (firstFailure) {
-    const std::size_t i = *firstFailure;
+  if (s.firstFailure) {
+    const std::size_t i = *s.firstFailure;
     const auto log = run.outputDir / (group.name(i).substr(4) + ".log");
     const std::string reason = lastError(log);
     std::ostringstream others;
@@ -446,8 +466,44 @@ int launch(int argc, char** argv) {
   const std::string last = firstAndLastLine(run.outputDir / "history.csv").second;
   FSI_CHECK(!last.empty() && std::stod(split(last).front()) >= run.end - 0.5 * run.dt,
             "run ended without reaching [time] end = ", run.end, " s (see the logs in ", run.outputDir.string(), ")");
-  common::logInfo("run finished in ", wall, " s: ", progress(run.outputDir / "history.csv", run.end, wall));
+  common::logInfo("run finished in ", s.wall, " s: ", progress(run.outputDir / "history.csv", run.end, s.wall));
   return 0;
+}
+
+int launch(int argc, char** argv) {
+  const LauncherOptions o = parse(argc, argv);
+  const CheckedCase checked = checkCase(o);
+  const common::Config& config = checked.config;
+  const common::RunSettings& run = checked.run;
+  if (o.checkOnly) {
+    std::cout << config.file().string() << ": the case is valid (" << run.windows() << " windows)\n";
+    return 0;
+  }
+  const bool resuming = !o.resumeDir.empty();
+  FSI_CHECK(!resuming || std::filesystem::is_directory(run.outputDir), "fsi-run: --resume ", run.outputDir.string(),
+            ": no such output folder");
+
+  std::filesystem::create_directories(run.outputDir);
+  ProcessInputs in;
+  in.runId = o.runId.empty() ? makeRunId() : o.runId;
+  char host[64] = {};
+  gethostname(host, sizeof host - 1);
+  const launcher::OutputLock lock(run.outputDir, common::concat("fsi-run pid ", getpid(), " on ", host, ", run ",
+                                                                in.runId, ", case ", config.file().string()));
+  if (resuming) in.from = checkpointToResume(config, run);
+  in.resolvedCase = writeRunRecords(config, run, resuming);
+  in.securityDir = securityFolder(o, run);
+
+  launcher::ProcessGroup group;
+  std::signal(SIGINT, onSignal);
+  std::signal(SIGTERM, onSignal);
+  startProcesses(group, o, run, in);
+  common::logInfo("run ", in.runId, ": ", config.file().string(), " -> ", run.outputDir.string(),
+                  in.from ? common::concat(", resumed from window ", in.from->manifest.window, " (t = ",
+                                           in.from->manifest.time, " s)")
+                          : std::string(),
+                  in.securityDir.empty() ? "" : ", DDS Security with " + in.securityDir.string());
+  return outcome(group, supervise(group, o, run), run);
 }
 
 } // namespace
