@@ -85,6 +85,10 @@ struct PlateRun {
     s.bodies = {plate};
     s.motion.method = "smoothing";
     s.pressureSolver = pressureSolver;
+    if (const char* g = std::getenv("FV_REMESH_GRADIENT")) { // the benchmark's choice; the suite keeps the default
+      if (std::string(g) == "gauss") s.gradient = GradientScheme::Gauss;
+      if (std::string(g) == "corrected_gauss") s.skewnessGradient = SkewnessGradient::CorrectedGauss;
+    }
     s.initialVelocity = Vec3(inlet.speed, 0, 0); // no impulsive start
     const auto file = plateGeo();
     auto make = [file](const GeometryParameters& p) { return std::make_unique<Mesh>(loadMesh(file, p)); };
@@ -220,8 +224,10 @@ TEST(FvRemesh, PlateTurnsThroughSixtyDegreesPastAGapIn3D) {
 /// The fine versions (scripts/bench fv-remesh): FV_REMESH_CASE "2d" or "3d", FV_REMESH_H
 /// "h_plate h_tip h_far" [m], FV_REMESH_DT [s] for a period of 0.04 s, FV_REMESH_DEPTH the 3-D duct's [m],
 /// FV_REMESH_PRESSURE the pressure solver (cholmod); FV_REMESH_SLIDE "walls sides" the walls'
-/// mesh_slides_within [m] (0 0: held); FV_REMESH_TRACE set prints a line per step (Courant number,
-/// solver iterations, the largest velocity and where it is, the moment).
+/// mesh_slides_within [m] (0 0: held); FV_REMESH_GRADIENT "gauss" for Gauss cell gradients,
+/// "corrected_gauss" for least squares with skewness_gradient = "corrected_gauss" (least squares
+/// by default); FV_REMESH_TRACE set prints a line per step (Courant number, solver
+/// iterations, the largest velocity and where it is, the moment).
 TEST(FvRemesh, DISABLED_RotationBenchmark) {
   const char* kind = std::getenv("FV_REMESH_CASE");
   const bool threeD = kind && std::string(kind) == "3d";
