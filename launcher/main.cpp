@@ -384,8 +384,10 @@ void startProcesses(launcher::ProcessGroup& group, const LauncherOptions& o, con
       std::filesystem::remove(log);
     }
     std::vector<std::string> env;
-    if (!in.securityDir.empty())
-      env.push_back("CYCLONEDDS_URI=" + baseUri + ",file://" + (in.securityDir / (std::string(name) + ".xml")).string());
+    if (!in.securityDir.empty()) {
+      const auto securityConfig = in.securityDir / (std::string(name) + ".xml");
+      env.push_back("CYCLONEDDS_URI=" + baseUri + ",file://" + securityConfig.string());
+    }
     group.start(name, args, log, env);
   }
 }

@@ -86,8 +86,11 @@ struct PlateRun {
     s.motion.method = "smoothing";
     s.pressureSolver = pressureSolver;
     if (const char* g = std::getenv("FV_REMESH_GRADIENT")) { // the benchmark's choice; the suite keeps the default
-      if (std::string(g) == "gauss") s.gradient = GradientScheme::Gauss;
-      if (std::string(g) == "corrected_gauss") s.skewnessGradient = SkewnessGradient::CorrectedGauss;
+      const std::string choice = g;
+      if (choice == "gauss") s.gradient = GradientScheme::Gauss;
+      else if (choice == "corrected_gauss") s.skewnessGradient = SkewnessGradient::CorrectedGauss;
+      else if (choice != "least_squares")
+        ADD_FAILURE() << "FV_REMESH_GRADIENT = " << choice << ": accepted gauss, corrected_gauss, least_squares";
     }
     s.initialVelocity = Vec3(inlet.speed, 0, 0); // no impulsive start
     const auto file = plateGeo();
@@ -225,8 +228,8 @@ TEST(FvRemesh, PlateTurnsThroughSixtyDegreesPastAGapIn3D) {
 /// "h_plate h_tip h_far" [m], FV_REMESH_DT [s] for a period of 0.04 s, FV_REMESH_DEPTH the 3-D duct's [m],
 /// FV_REMESH_PRESSURE the pressure solver (cholmod); FV_REMESH_SLIDE "walls sides" the walls'
 /// mesh_slides_within [m] (0 0: held); FV_REMESH_GRADIENT "gauss" for Gauss cell gradients,
-/// "corrected_gauss" for least squares with skewness_gradient = "corrected_gauss" (least squares
-/// by default); FV_REMESH_TRACE set prints a line per step (Courant number, solver
+/// "corrected_gauss" for least squares with skewness_gradient = "corrected_gauss", or
+/// "least_squares" (the default); FV_REMESH_TRACE set prints a line per step (Courant number, solver
 /// iterations, the largest velocity and where it is, the moment).
 TEST(FvRemesh, DISABLED_RotationBenchmark) {
   const char* kind = std::getenv("FV_REMESH_CASE");
