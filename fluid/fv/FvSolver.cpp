@@ -127,12 +127,17 @@ void FvSolver::setUpMesh(std::shared_ptr<const MeshMotion> motion, bool pressure
     std::vector<PatchMotion> patchMotion(m.patches().size());
     for (std::size_t pi = 0; pi < m.patches().size(); ++pi)
       if (conditions_[pi]->nodesSlideWithin() > 0.0) {
-        patchMotion[pi] = {NodeConstraint::Slide, -1, conditions_[pi]->nodesSlideWithin()};
-        if (const auto axis = conditions_[pi]->nodesSlideAxis()) patchMotion[pi].revolution = HingeAxis{axis->first, axis->second};
+        patchMotion[pi].constraint = NodeConstraint::Slide;
+        patchMotion[pi].slideWithin = conditions_[pi]->nodesSlideWithin();
+        if (const auto axis = conditions_[pi]->nodesSlideAxis())
+          patchMotion[pi].revolution = HingeAxis{axis->first, axis->second};
       }
-    for (std::size_t b = 0; b < settings_.bodies.size(); ++b)
-      patchMotion[static_cast<std::size_t>(patchIndex(settings_.bodies[b].patch))] = {NodeConstraint::Body,
-                                                                                       static_cast<int>(b)};
+    for (std::size_t b = 0; b < settings_.bodies.size(); ++b) {
+      PatchMotion& pm = patchMotion[static_cast<std::size_t>(patchIndex(settings_.bodies[b].patch))];
+      pm = PatchMotion{};
+      pm.constraint = NodeConstraint::Body;
+      pm.body = static_cast<int>(b);
+    }
     motion_ = makeMeshMotion(settings_.motion, m, settings_.bodies, patchMotion);
   }
   s_.motion = motion_;
