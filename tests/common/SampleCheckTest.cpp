@@ -47,7 +47,9 @@ TEST(SampleCheck, LongOperationTimesMustBeFiniteAndConsistent) {
   EXPECT_EQ(loadsMessageProblem(l, bodies), "");
   l.longOperationSeconds = -1.0;
   EXPECT_NE(loadsMessageProblem(l, bodies).find("long-operation time"), std::string::npos);
-  Kinematics k{{}, kinematics(), std::numeric_limits<double>::infinity()};
+  Kinematics k;
+  k.bodies = kinematics();
+  k.longOperationSeconds = std::numeric_limits<double>::infinity();
   EXPECT_NE(kinematicsMessageProblem(k, bodies).find("long-operation time"), std::string::npos);
   k.longOperationSeconds = 12.5;
   EXPECT_EQ(kinematicsMessageProblem(k, bodies), "");

@@ -57,7 +57,11 @@ CavityError runCavity(double re, int n, double endTime, const std::vector<double
   for (double x : ghiaX) pv.emplace_back(std::clamp(x, 1e-6, 1 - 1e-6), 0.5, 0.05);
   auto probes = [&](const std::vector<Vec3>& pts) {
     std::vector<ProbeSpec> specs;
-    for (const auto& p : pts) specs.push_back({"p" + std::to_string(specs.size()), p});
+    for (const auto& p : pts) {
+      std::string name = "p";
+      name += std::to_string(specs.size());
+      specs.push_back({name, p});
+    }
     return Probes(specs, solver).sample(solver);
   };
   const auto su = probes(pu);

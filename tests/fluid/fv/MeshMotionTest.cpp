@@ -48,8 +48,14 @@ protected:
     for (std::size_t i = 0; i < pm.size(); ++i) {
       const std::string& n = m.patches()[i].name;
       if (n == "front" || n == "back") pm[i].constraint = NodeConstraint::Slide;
-      if (n == "walls" && wallsSlideWithin > 0.0) pm[i] = {NodeConstraint::Slide, -1, wallsSlideWithin};
-      if (n == "plate") pm[i] = {NodeConstraint::Body, 0};
+      if (n == "walls" && wallsSlideWithin > 0.0) {
+        pm[i].constraint = NodeConstraint::Slide;
+        pm[i].slideWithin = wallsSlideWithin;
+      }
+      if (n == "plate") {
+        pm[i].constraint = NodeConstraint::Body;
+        pm[i].body = 0;
+      }
     }
     return pm;
   }

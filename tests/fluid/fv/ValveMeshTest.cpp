@@ -291,12 +291,21 @@ TEST(FvValveMesh, HousingNodesSlideOnTheHousing) {
   const Mesh m = meshCase("sjm27_3d/valve3d.geo", {"mesh_level=0", "angle_left_deg=40", "angle_right_deg=40"},
                           "sjm27_3d_slide", seconds);
   std::vector<BodySpec> bodies(2);
-  bodies[0] = {"left", "leaflet_left", {Vec3(0, -2e-3, 0), Vec3::UnitZ()}, 40.0 * degree};
-  bodies[1] = {"right", "leaflet_right", {Vec3(0, 2e-3, 0), -Vec3::UnitZ()}, 40.0 * degree};
+  const auto setBody = [&](int b, const std::string& name, const HingeAxis& axis) {
+    bodies[b].name = name;
+    bodies[b].patch = "leaflet_" + name;
+    bodies[b].axis = axis;
+    bodies[b].meshAngle = 40.0 * degree;
+  };
+  setBody(0, "left", {Vec3(0, -2e-3, 0), Vec3::UnitZ()});
+  setBody(1, "right", {Vec3(0, 2e-3, 0), -Vec3::UnitZ()});
   const double within = 3e-3;
   std::vector<PatchMotion> held(m.patches().size());
-  held[m.findPatch("leaflet_left")] = {NodeConstraint::Body, 0};
-  held[m.findPatch("leaflet_right")] = {NodeConstraint::Body, 1};
+  for (int b = 0; b < 2; ++b) {
+    PatchMotion& pm = held[m.findPatch(bodies[b].patch)];
+    pm.constraint = NodeConstraint::Body;
+    pm.body = b;
+  }
   std::vector<PatchMotion> sliding = held;
   sliding[m.findPatch("walls")] = {NodeConstraint::Slide, -1, within, HingeAxis{Vec3::Zero(), Vec3::UnitX()}};
   MotionSpec spec;
