@@ -59,12 +59,19 @@ dds_entity_t checkEntity(dds_entity_t e, const char* what) {
 }
 
 /// QoS of every coupling topic: reliable, transient-local (late joiners get what was sent),
-/// keep-last with a depth far above the one or two samples in flight per topic.
-dds_qos_t* dataQos(int depth) {
+/// keep-last with a depth far above the one or two samples in flight per topic. Cyclone DDS keeps
+/// the samples it gives a late-joining reader by the durability-service history, whose default
+/// depth is 1: a solver whose reader matched the coupler's writer only after the commands of both
+/// solvers had been written got the last one only, not its own, and the run waited for ever.
+/// Writers therefore keep `depth` samples for late joiners too.
+dds_qos_t* dataQos(int depth, bool writer) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
   dds_qset_durability(qos, DDS_DURABILITY_TRANSIENT_LOCAL);
   dds_qset_history(qos, DDS_HISTORY_KEEP_LAST, depth);
+  if (writer)
+    dds_qset_durability_service(qos, 0, DDS_HISTORY_KEEP_LAST, depth, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED,
+                                DDS_LENGTH_UNLIMITED);
   return qos;
 }
 
@@ -276,7 +283,7 @@ template <class T> Writer<T>::Writer(Participant& participant, const std::string
     : impl_(std::make_unique<detail::WriterImpl>()) {
   auto& p = participant.impl();
   const dds_entity_t t = p.topic(Traits<T>::desc(), topic);
-  dds_qos_t* qos = dataQos(depthFor(topic));
+  dds_qos_t* qos = dataQos(depthFor(topic), true);
   impl_->writer = dds_create_writer(p.publisher, t, qos, nullptr);
   dds_delete_qos(qos);
   checkEntity(impl_->writer, "writer");
@@ -302,7 +309,7 @@ template <class T> Reader<T>::Reader(Participant& participant, const std::string
     : impl_(std::make_unique<detail::ReaderImpl>()) {
   auto& p = participant.impl();
   const dds_entity_t t = p.topic(Traits<T>::desc(), topic);
-  dds_qos_t* qos = dataQos(depthFor(topic));
+  dds_qos_t* qos = dataQos(depthFor(topic), false);
   impl_->reader = dds_create_reader(p.subscriber, t, qos, nullptr);
   dds_delete_qos(qos);
   checkEntity(impl_->reader, "reader");

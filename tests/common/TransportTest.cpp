@@ -78,6 +78,24 @@ TEST(Transport, LateReaderStillGetsTheSample) {
   EXPECT_EQ(got.bodies.at(0).omega, 0.2);
 }
 
+// The coupler writes the structure's and the fluid's command back to back; a solver whose reader
+// matches the writer only after both (discovery is asynchronous) must still get its own.
+TEST(Transport, LateReaderGetsEveryEarlierCommand) {
+  Participant p(uniqueRun("late-commands"));
+  Writer<Command> w(p, topics::command);
+  for (Role target : {Role::Structure, Role::Fluid}) {
+    Command c;
+    c.header = {p.runId(), 0, 0};
+    c.target = target;
+    c.action = Action::Advance;
+    w.write(c);
+  }
+  Reader<Command> r(p, topics::command); // created after both writes
+  std::vector<Role> got;
+  for (Command c; r.take(c, 500ms);) got.push_back(c.target);
+  EXPECT_EQ(got, (std::vector<Role>{Role::Structure, Role::Fluid}));
+}
+
 TEST(Transport, SilentPeerIsReportedAfterTheTimeout) {
   const std::string run = uniqueRun("silent");
   Participant p(run);
