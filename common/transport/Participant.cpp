@@ -59,11 +59,10 @@ dds_entity_t checkEntity(dds_entity_t e, const char* what) {
 }
 
 /// QoS of every coupling topic: reliable, transient-local (late joiners get what was sent),
-/// keep-last with a depth far above the one or two samples in flight per topic. Cyclone DDS keeps
-/// the samples it gives a late-joining reader by the durability-service history, whose default
-/// depth is 1: a solver whose reader matched the coupler's writer only after the commands of both
-/// solvers had been written got the last one only, not its own, and the run waited for ever.
-/// Writers therefore keep `depth` samples for late joiners too.
+/// keep-last with a depth far above the one or two samples in flight per topic. Cyclone DDS gives
+/// a late-joining reader the samples of the writer's durability-service history (default depth 1),
+/// so writers keep `depth` samples there too: a solver whose reader matches the coupler's writer
+/// only after the commands to both solvers were written still gets its own.
 dds_qos_t* dataQos(int depth, bool writer) {
   dds_qos_t* qos = dds_create_qos();
   dds_qset_reliability(qos, DDS_RELIABILITY_RELIABLE, DDS_SECS(1));
