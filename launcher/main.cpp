@@ -357,6 +357,11 @@ std::filesystem::path securityFolder(const LauncherOptions& o, const common::Run
   return dir;
 }
 
+/// The log of process `name` ("fsi-fluid" -> fluid.log) in the output folder.
+std::filesystem::path processLog(const common::RunSettings& run, const std::string& name) {
+  return run.outputDir / (name.substr(4) + ".log");
+}
+
 /// What the three processes are started with.
 struct ProcessInputs {
   std::filesystem::path resolvedCase;
@@ -373,7 +378,7 @@ void startProcesses(launcher::ProcessGroup& group, const LauncherOptions& o, con
   const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe").parent_path();
   const std::string timeout = common::concat(o.heartbeatTimeout);
   for (const char* name : {"fsi-structure", "fsi-fluid", "fsi-coupler"}) {
-    const auto log = run.outputDir / (std::string(name).substr(4) + ".log");
+    const auto log = processLog(run, name);
     std::vector<std::string> args{(self / name).string(), "--case", in.resolvedCase.string(), "--run-id", in.runId,
                                   "--out", run.outputDir.string(), "--heartbeat-timeout", timeout};
     if (in.from) {
@@ -454,7 +459,7 @@ int outcome(const launcher::ProcessGroup& group, const Supervision& s, const com
   }
   if (s.firstFailure) {
     const std::size_t i = *s.firstFailure;
-    const auto log = run.outputDir / (group.name(i).substr(4) + ".log");
+    const auto log = processLog(run, group.name(i));
     const std::string reason = lastError(log);
     std::ostringstream others;
     for (std::size_t j = 0; j < group.size(); ++j)
